@@ -25,6 +25,7 @@ find_package(tomlplusplus 3.3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Spectra 1.0 REQUIRED)  # header-only, used inside experiments/ only
 find_package(nlohmann_json 3.11 REQUIRED)  # header-only, likewise
+find_package(muparser 2.3 REQUIRED)  # the expressions of ODE files (libmuparser-dev)
 # GMP's C++ interface (Debian's libgmp-dev), the exact rationals of the method
 # theory; it has no CMake package, so it is checked here and linked by name
 find_path(STEPWISE_GMPXX_HEADER gmpxx.h)
@@ -76,7 +77,7 @@ set(stepwise_public_headers
   integrators/ode_system.hpp integrators/usage_error.hpp integrators/integrator.hpp
   integrators/fixed_step_method.hpp integrators/embedded_pair_method.hpp integrators/registry.hpp
   integrators/tableau/method_formula.hpp integrators/tableau/formula_methods.hpp
-  systems/reference_problem.hpp systems/problem_registry.hpp
+  systems/reference_problem.hpp systems/problem_registry.hpp systems/ode_file.hpp
   systems/particles/scene.hpp systems/particles/scene_reader.hpp systems/particles/particle_system.hpp
   experiments/request.hpp experiments/reference_state.hpp experiments/order_fit.hpp
   experiments/convergence.hpp experiments/stability.hpp experiments/stability_region.hpp
@@ -115,6 +116,7 @@ find_dependency(Eigen3 3.4 NO_MODULE)
 find_dependency(SUNDIALS 6.4)
 find_dependency(GSL 2.7)
 find_dependency(tomlplusplus 3.3)
+find_dependency(muparser 2.3)
 find_dependency(CLI11)
 include("${CMAKE_CURRENT_LIST_DIR}/stepwiseTargets.cmake")
 ]=])
@@ -127,6 +129,7 @@ install(DIRECTORY report/ DESTINATION ${CMAKE_INSTALL_DATADIR}/stepwise/report
         PATTERN "images" EXCLUDE PATTERN "__pycache__" EXCLUDE)
 install(DIRECTORY experiments/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/stepwise/scenes)
 install(DIRECTORY integrators/methods/ DESTINATION ${CMAKE_INSTALL_DATADIR}/stepwise/methods)
+install(DIRECTORY systems/odes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/stepwise/odes)
 if(STEPWISE_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -17,6 +17,7 @@ add_library(stepwise_experiments
   convergence.cpp
   scene_case.cpp
   stability.cpp
+  problem_stability.cpp
   stability_region.cpp
   stiffest_modes.cpp
   step_limit.cpp
@@ -35,7 +36,7 @@ target_link_libraries(stepwise_experiments
 # The player's template, the figure scripts and the example scenes are read at
 # run time: installed beside the program, else from this source tree (data_paths.hpp).
 set_source_files_properties(data_paths.cpp PROPERTIES COMPILE_DEFINITIONS
-  "STEPWISE_SOURCE_REPORT_DIR=\"${PROJECT_SOURCE_DIR}/report\";STEPWISE_SOURCE_SCENE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/scenes\";STEPWISE_SOURCE_METHOD_DIR=\"${PROJECT_SOURCE_DIR}/integrators/methods\";STEPWISE_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/stepwise\"")
+  "STEPWISE_SOURCE_REPORT_DIR=\"${PROJECT_SOURCE_DIR}/report\";STEPWISE_SOURCE_SCENE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/scenes\";STEPWISE_SOURCE_METHOD_DIR=\"${PROJECT_SOURCE_DIR}/integrators/methods\";STEPWISE_SOURCE_ODE_DIR=\"${PROJECT_SOURCE_DIR}/systems/odes\";STEPWISE_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/stepwise\"")
 
 add_subdirectory(cli)
 

@@ -35,6 +35,10 @@ fs::path method_directory() {
   return first_holding("methods", STEPWISE_SOURCE_METHOD_DIR, "ralston.toml");
 }
 
+fs::path ode_directory() {
+  return first_holding("odes", STEPWISE_SOURCE_ODE_DIR, "lotka-volterra.toml");
+}
+
 fs::path scene_directory() {
   return first_holding("scenes", STEPWISE_SOURCE_SCENE_DIR, "pendulum.toml");
 }

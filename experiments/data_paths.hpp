@@ -1,9 +1,9 @@
 #pragma once
 // Where stepwise finds what it reads at run time beside its input: the
 // figure scripts and page templates (the source tree's report/) and the
-// example scenes (experiments/scenes/) and the method files (integrators/methods/).  The first of
-// these that holds them:
-//   1. $STEPWISE_DATA_DIR/report, /scenes and /methods;
+// example scenes (experiments/scenes/), the method files (integrators/methods/) and the
+// ODE files (systems/odes/).  The first of these that holds them:
+//   1. $STEPWISE_DATA_DIR/report, /scenes, /methods and /odes;
 //   2. share/stepwise/ beside the running program (<prefix>/bin/../share/stepwise),
 //      where `cmake --install` puts them;
 //   3. the same under the install prefix configured at build time;
@@ -17,7 +17,9 @@ namespace stepwise {
 
 std::filesystem::path report_directory();  // make_figures.py, player.html, ...
 std::filesystem::path scene_directory();   // pendulum.toml, cloth.toml, ...
-std::filesystem::path
-method_directory();  // the shelf of method files: ralston.toml, gauss2.toml, ...
+// The shelf of method files: ralston.toml, gauss2.toml, ...
+std::filesystem::path method_directory();
+// The shipped ODE files: lotka-volterra.toml, pendulum.toml, ...
+std::filesystem::path ode_directory();
 
 }  // namespace stepwise

@@ -3,14 +3,12 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "../integrators/tableau/formula_methods.hpp"
 #include "../integrators/tableau/order_conditions.hpp"
 #include "../systems/nearest_name.hpp"
-#include "../systems/particles/toml_guard.hpp"
+#include "../systems/toml_file.hpp"
 #include "data_paths.hpp"
 #include "request.hpp"
 
@@ -22,19 +20,12 @@ namespace fs = std::filesystem;
 constexpr std::uintmax_t max_method_file_bytes = 1u << 20;
 constexpr std::size_t max_stages = 64, max_steps = 32;
 
-class MethodFileReader {
+class MethodFileReader : TomlFileReader<MethodFileError> {
  public:
-  explicit MethodFileReader(std::string file) : file_(std::move(file)) {}
+  explicit MethodFileReader(std::string file) : TomlFileReader(std::move(file)) {}
 
   MethodEntry read(std::string_view text, std::vector<std::string>& warnings) {
-    if (const auto fault = particles::scene_text_fault(text))
-      fail(fault->at.line, fault->at.column, fault->what);
-    toml::table root;
-    try {
-      root = toml::parse(text, file_);
-    } catch (const toml::parse_error& e) {
-      fail(e.source().begin, std::string(e.description()));
-    }
+    const toml::table root = parse(text);
     check_keys(root, {"name", "description", "source", "order", "runge_kutta", "multistep"}, "");
     const toml::node* name_node = root.get("name");
     if (!name_node) fail({1, 1}, "a method file needs name = \"...\"");
@@ -91,36 +82,6 @@ class MethodFileReader {
   }
 
  private:
-  [[noreturn]] void fail(std::size_t line, std::size_t column, const std::string& what) const {
-    throw MethodFileError(file_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-                          what);
-  }
-  [[noreturn]] void fail(const toml::source_position& at, const std::string& what) const {
-    fail(at.line, at.column, what);
-  }
-
-  void check_keys(const toml::table& t, const std::vector<std::string>& known,
-                  const std::string& where) const {
-    for (const auto& [key, node] : t) {
-      const std::string k(key.str());
-      if (std::find(known.begin(), known.end(), k) != known.end()) continue;
-      std::string message = "unknown key '" + k + "'" + where;
-      if (const std::string near = nearest_name(k, known); !near.empty())
-        message += " (did you mean '" + near + "'?)";
-      fail(key.source().begin, message);
-    }
-  }
-
-  std::string text_of(const toml::node& node, const char* key) const {
-    if (const auto* s = node.as_string()) return s->get();
-    fail(node.source().begin, std::string("'") + key + "' must be a string");
-  }
-
-  const toml::table& table_of(const toml::node& node, const char* key) const {
-    if (const auto* t = node.as_table()) return *t;
-    fail(node.source().begin, std::string("'") + key + "' must be a table ([" + key + "])");
-  }
-
   Coefficient number(const toml::node& node, const std::string& what) const {
     if (const auto* i = node.as_integer()) return rational_coefficient(std::to_string(i->get()));
     if (const auto* f = node.as_floating_point()) {
@@ -247,25 +208,8 @@ class MethodFileReader {
                        (value->get() > order ? first_failure() : std::string()));
   }
 
-  std::string file_;
   toml::source_position start_at_{1, 1};
 };
-
-std::string read_text(const fs::path& path) {
-  std::error_code error;
-  const std::uintmax_t bytes = fs::file_size(path, error);
-  if (error)
-    throw MethodFileError(path.string() + ":1:1: cannot read the method file: " + error.message());
-  if (bytes > max_method_file_bytes)
-    throw MethodFileError(path.string() + ":1:1: the method file is " + std::to_string(bytes) +
-                          " bytes, more than the limit of " +
-                          std::to_string(max_method_file_bytes));
-  std::ifstream in(path, std::ios::binary);
-  std::string text(bytes, '\0');
-  if (!in.read(text.data(), std::streamsize(bytes)))
-    throw MethodFileError(path.string() + ":1:1: cannot read the method file");
-  return text;
-}
 
 // Files read so far, by canonical path: the name they registered
 std::map<fs::path, std::string>& loaded() {
@@ -312,7 +256,10 @@ const MethodEntry& method_from_file(const std::string& spelled,
     return find_method(it->second);
   }
   std::vector<std::string> found;
-  MethodEntry entry = MethodFileReader(path.string()).read(read_text(path), found);
+  MethodEntry entry = MethodFileReader(path.string())
+                          .read(TomlFileReader<MethodFileError>::read_file(
+                                    path, max_method_file_bytes, "method file"),
+                                found);
   const std::string name = entry.info.name;
   register_method(std::move(entry));
   loaded()[canonical] = name;

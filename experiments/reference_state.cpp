@@ -37,9 +37,10 @@ std::vector<double> accurate_solve(const OdeSystem& system, std::span<const doub
 ReferenceState solved_reference(const OdeSystem& system, std::span<const double> y0, double T) {
   ReferenceState r;
   r.y = accurate_solve(system, y0, T, "cvode:bdf");
-  r.source = "CVODE BDF at rtol 1e-12 (differs from dopri5 at 1e-12 by the reference error)";
+  r.source = "reference solve (CVODE BDF at rtol 1e-12, checked by dopri5)";
   const std::vector<double> check = accurate_solve(system, y0, T, "dopri5");
-  for (std::size_t i = 0; i < r.y.size(); ++i) r.error = std::max(r.error, std::abs(r.y[i] - check[i]));
+  for (std::size_t i = 0; i < r.y.size(); ++i)
+    r.error = std::max(r.error, std::abs(r.y[i] - check[i]));
   if (std::isnan(r.error)) r.error = std::numeric_limits<double>::infinity();
   return r;
 }

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
+#include "data_paths.hpp"
 #include "method_file.hpp"
 #include "systems/nearest_name.hpp"
+#include "systems/ode_file.hpp"
 #include "systems/problem_registry.hpp"
 
 namespace stepwise {
@@ -48,13 +51,59 @@ const MethodEntry& method_by_name(const std::string& name) {
   }
 }
 
+std::vector<std::string> shipped_ode_names() {
+  std::vector<std::string> names;
+  std::error_code error;
+  for (const auto& file : std::filesystem::directory_iterator(ode_directory(), error))
+    if (file.path().extension() == ".toml") names.push_back(file.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+namespace {
+
+std::unique_ptr<ReferenceProblem> problem_from_file(const std::string& name,
+                                                    std::vector<std::string>& notes) {
+  std::filesystem::path path = name;
+  if (name.starts_with("ode:")) {
+    const std::string shipped = name.substr(4);
+    path = ode_directory() / (shipped + ".toml");
+    std::error_code error;
+    if (shipped.find('/') != std::string::npos || !std::filesystem::is_regular_file(path, error)) {
+      std::string message = "no ODE file '" + shipped + "' in " + ode_directory().string();
+      if (const std::string near = nearest_name(shipped, shipped_ode_names()); !near.empty())
+        message += " (did you mean 'ode:" + near + "'?)";
+      throw UsageError(message + "; see 'stepwise problems'");
+    }
+  }
+  return read_ode_file(path, notes);
+}
+
+bool names_ode_file(const std::string& name) {
+  if (name.starts_with("ode:")) return true;
+  std::error_code error;
+  return name.size() > 5 && name.ends_with(".toml") &&
+         std::filesystem::is_regular_file(name, error);
+}
+
+}  // namespace
+
 std::unique_ptr<ReferenceProblem> problem_by_name(const std::string& name,
-                                                  const std::map<std::string, double>& parameters) {
+                                                  const std::map<std::string, double>& parameters,
+                                                  std::vector<std::string>* notes) {
   std::unique_ptr<ReferenceProblem> problem;
-  try {
-    problem = make_problem(name);
-  } catch (const UnknownProblem& e) {
-    throw UsageError(unknown_message("problem", name, e.known()));
+  if (names_ode_file(name)) {
+    std::vector<std::string> found;
+    problem = problem_from_file(name, found);
+    if (notes) notes->insert(notes->end(), found.begin(), found.end());
+  } else {
+    try {
+      problem = make_problem(name);
+    } catch (const UnknownProblem& e) {
+      std::string message = unknown_message("problem", name, e.known());
+      if (name.ends_with(".toml")) message = "no ODE file '" + name + "' (" + message + ")";
+      throw UsageError(message);
+    }
   }
   for (const auto& [key, value] : parameters) {
     try {
@@ -99,6 +148,26 @@ void check_settings_taken(const std::vector<std::string>& methods,
     if (std::find(taken.begin(), taken.end(), key) == taken.end())
       refuse_name("none of the methods " + names + " takes the setting '" + key + "'", key, taken,
                   "their settings are");
+}
+
+std::vector<double> frame_times(double T, double frame_dt) {
+  require_positive("frame_dt", frame_dt);
+  constexpr double max_frames = 1e6;
+  const double frames = std::floor(T / frame_dt) + 2.0;
+  if (frames > max_frames) {
+    std::ostringstream out;
+    out << "{frame_dt} " << frame_dt << " gives " << frames << " frames over [0, " << T
+        << "], more than the limit of " << max_frames;
+    throw UsageError(out.str());
+  }
+  std::vector<double> times;
+  for (std::size_t k = 0;; ++k) {
+    const double t = double(k) * frame_dt;
+    if (t >= T * (1.0 - 1e-12)) break;  // T itself comes last, not a sliver before it
+    times.push_back(t);
+  }
+  times.push_back(T);
+  return times;
 }
 
 double require_positive(const char* parameter, double value) {

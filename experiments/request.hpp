@@ -24,8 +24,15 @@ const MethodEntry& method_by_name(const std::string& name);
 
 // The reference problem of that name with its parameters set; UsageError
 // for an unknown problem or parameter (with the nearest name) or a bad value.
-std::unique_ptr<ReferenceProblem> problem_by_name(const std::string& name,
-                                                  const std::map<std::string, double>& parameters = {});
+// A name that is an existing "x.toml" file, or "ode:NAME" for a shipped one
+// (ode_directory()), is read as an ODE file (systems/ode_file.hpp;
+// OdeFileError FILE:LINE:COLUMN), its notes and warnings appended to `notes`.
+std::unique_ptr<ReferenceProblem> problem_by_name(
+    const std::string& name, const std::map<std::string, double>& parameters = {},
+    std::vector<std::string>* notes = nullptr);
+
+// The shipped ODE files' names ("lotka-volterra", ...), sorted.
+std::vector<std::string> shipped_ode_names();
 
 // What is asked of one method for one run.
 struct MethodRequest {
@@ -59,6 +66,11 @@ double require_positive(const char* parameter, double value);
 // A fixed step dt over an interval of length T takes T/dt steps; more than
 // max_steps (a mistyped 1e-30, say) is refused before any work or overflow.
 void require_steps_within(const char* parameter, double T, double dt, double max_steps = 1e8);
+
+// Evenly spaced output times on [0, T]: k frame_dt for k = 0, 1, ... (from
+// k, never summed), and T itself; UsageError for a frame_dt that is not
+// positive or gives more than 10^6 frames.
+std::vector<double> frame_times(double T, double frame_dt);
 
 // "unknown setting 'x'" with " (did you mean 'y'?)" and "; LABEL a b c" added.
 [[noreturn]] void refuse_name(std::string message, const std::string& key,

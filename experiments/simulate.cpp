@@ -83,6 +83,11 @@ Settings settle(const SimulateRequest& request, const particles::Scene& scene,
                        "overflow");
   settings.run.options.output_every = request.output_every.value_or(s.output_every.value_or(1));
   if (settings.run.options.output_every == 0) throw UsageError("{output_every} must be >= 1");
+  if (request.frame_dt) {
+    if (request.output_every) throw UsageError("give {output_every} or {frame_dt}, not both");
+    settings.run.options.output_every = 1;
+    settings.run.options.output_times = frame_times(settings.until, *request.frame_dt);
+  }
   return settings;
 }
 
@@ -96,18 +101,26 @@ void append(std::string& line, double x) {
 // The observer: one frame of every particle, and one energy row, per output
 class FrameWriter {
  public:
-  FrameWriter(const ParticleSystem& system, std::ostream& trajectory, std::ostream& energy)
+  // Without streams (a run that writes no files) it only follows the energy.
+  FrameWriter(const ParticleSystem& system, std::ostream* trajectory, std::ostream* energy)
       : system_(system),
         trajectory_(trajectory),
         energy_(energy),
         p_(system.space_dimension() * system.particle_count()),
         v_(p_.size()) {
     const bool three = system.space_dimension() == 3;
-    trajectory_ << (three ? "t,particle,x,y,z,vx,vy,vz\n" : "t,particle,x,y,vx,vy\n");
-    energy_ << "t,kinetic,gravity,spring,collision,total," << (three ? "px,py,pz\n" : "px,py\n");
+    if (trajectory_)
+      *trajectory_ << (three ? "t,particle,x,y,z,vx,vy,vz\n" : "t,particle,x,y,vx,vy\n");
+    if (energy_)
+      *energy_ << "t,kinetic,gravity,spring,collision,total," << (three ? "px,py,pz\n" : "px,py\n");
   }
 
   void operator()(double t, std::span<const double> y) {
+    ++frames_;
+    if (!trajectory_) {
+      highest_energy_ = std::max(highest_energy_, system_.energy(y).total());
+      return;
+    }
     const std::size_t D = std::size_t(system_.space_dimension());
     system_.scene_state(y, p_, v_);
     for (std::size_t i = 0; i < system_.particle_count(); ++i) {
@@ -121,7 +134,7 @@ class FrameWriter {
           append(line_, (*q)[D * i + k]);
         }
       line_ += '\n';
-      trajectory_ << line_;
+      *trajectory_ << line_;
       trajectory_bytes_ += static_cast<double>(line_.size());
     }
     const particles::Energy E = system_.energy(y);
@@ -138,8 +151,7 @@ class FrameWriter {
       append(line_, P[Eigen::Index(k)]);
     }
     line_ += '\n';
-    energy_ << line_;
-    ++frames_;
+    *energy_ << line_;
   }
 
   std::size_t frames() const { return frames_; }
@@ -148,8 +160,8 @@ class FrameWriter {
 
  private:
   const ParticleSystem& system_;
-  std::ostream& trajectory_;
-  std::ostream& energy_;
+  std::ostream* trajectory_;
+  std::ostream* energy_;
   std::vector<double> p_, v_;
   std::string line_;
   std::size_t frames_ = 0;
@@ -229,7 +241,9 @@ void write_summary(std::ostream& out, const SimulateRequest& request, const Part
 
 SimulateOutcome run_simulate(const SimulateRequest& request) {
   // Check everything before the output folder exists
-  const particles::Scene scene = particles::read_scene_file(request.scene);
+  const particles::Scene scene =
+      request.scene_text ? particles::read_scene_text(*request.scene_text, request.scene.string())
+                         : particles::read_scene_file(request.scene);
   const std::unique_ptr<ParticleSystem> system = particles::make_particle_system(scene);
   const Settings settings = settle(request, scene, *system);
 
@@ -243,7 +257,10 @@ SimulateOutcome run_simulate(const SimulateRequest& request) {
   if (options.dt) {
     // The size of trajectory.csv, known before the run: about 19 bytes a number
     const double frames =
-        std::ceil(settings.until / *options.dt) / static_cast<double>(options.output_every) + 2.0;
+        options.output_times.empty()
+            ? std::ceil(settings.until / *options.dt) / static_cast<double>(options.output_every) +
+                  2.0
+            : static_cast<double>(options.output_times.size());
     const double bytes = frames * static_cast<double>(system->particle_count()) *
                          (1.0 + 2.0 * system->space_dimension()) * 19.0;
     if (bytes > large_trajectory_bytes)
@@ -252,9 +269,13 @@ SimulateOutcome run_simulate(const SimulateRequest& request) {
   }
   outcome.method = settings.run.method->info.name;
   outcome.effects = system->effects();
-  OutputFolder folder(request.out);
-  outcome.folder = folder.path();
-  FrameWriter frames(*system, folder.open("trajectory.csv"), folder.open("energy.csv"));
+  std::optional<OutputFolder> folder;
+  if (request.write_files) {
+    folder.emplace(request.out);
+    outcome.folder = folder->path();
+  }
+  FrameWriter frames(*system, folder ? &folder->open("trajectory.csv") : nullptr,
+                     folder ? &folder->open("energy.csv") : nullptr);
   std::vector<double> y(system->dimension());
   system->initial_state(y);
   const double E0 = system->energy(y).total(), scale = system->energy_scale(y);
@@ -268,7 +289,8 @@ SimulateOutcome run_simulate(const SimulateRequest& request) {
                                          [&](double t, std::span<const double> y_n) {
                                            const auto start = std::chrono::steady_clock::now();
                                            frames(t, y_n);
-                                           player.record(t, y_n);
+                                           if (folder) player.record(t, y_n);
+                                           if (request.observe) request.observe(*system, t, y_n);
                                            progress.advance(t / settings.until);
                                            writing += std::chrono::steady_clock::now() - start;
                                          });
@@ -291,10 +313,12 @@ SimulateOutcome run_simulate(const SimulateRequest& request) {
     warn("trajectory.csv is " + megabytes(frames.trajectory_bytes()) + ": {output_every} " +
          std::to_string(thinning(frames.trajectory_bytes(), options.output_every)) +
          " keeps it near 100 MB");
-  outcome.player = write_player(folder, scene, player,
-                                request.scene.filename().string() + ", " + outcome.method);
-  write_summary(folder.open("summary.json"), request, *system, settings, outcome);
-  folder.commit();
+  if (!folder) return outcome;
+  outcome.player = write_player(
+      *folder, scene, player, request.scene.filename().string() + ", " + outcome.method,
+      {to_string(outcome.result.status), outcome.result.message, outcome.result.t_reached});
+  write_summary(folder->open("summary.json"), request, *system, settings, outcome);
+  folder->commit();
   return outcome;
 }
 

@@ -3,7 +3,8 @@
 // Writes into the output folder, complete or not at all:
 //   trajectory.csv  t, particle, x, y[, z], vx, vy[, vz]  (every particle in scene order,
 //                   pinned ones included; a frame every output_every steps, and
-//                   always the first and the last state)
+//                   always the first and the last state; or every frame_dt
+//                   seconds, the method landing there)
 //   energy.csv      t, kinetic, gravity, spring, collision, total, px, py[, pz]
 //   player.html     the scene player (player.hpp)
 //   summary.json    status (ok, diverged or failed), t_end_reached, steps, rhs_evals,
@@ -19,10 +20,12 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "../integrators/integrator.hpp"
+#include "../systems/particles/particle_system.hpp"
 
 namespace stepwise {
 
@@ -33,16 +36,27 @@ struct SimulateRequest {
   std::optional<std::string> method;
   std::optional<double> dt, rtol, atol, until;
   std::optional<std::uint64_t> output_every;
+  std::optional<double>
+      frame_dt;  // frames at 0, frame_dt, 2 frame_dt, ... and until (not with output_every)
   std::map<std::string, std::string> settings;  // method settings (linear_solver = klu)
   std::filesystem::path out = "report/out/simulate";
   bool quiet = false;  // no progress on stderr (it shows only on a terminal anyway)
   // Told each warning as it arises (before the run for what is known then);
   // they are also in the outcome and in summary.json.
   std::function<void(const std::string&)> warn;
+  // The scene's TOML text itself, instead of reading `scene` (which then only
+  // names it in messages)
+  std::optional<std::string> scene_text;
+  // Told each frame, with the system (for its energies), after the files.
+  std::function<void(const particles::ParticleSystem&, double t, std::span<const double> y)>
+      observe;
+  // false: no output folder, no files (a notebook's run): the outcome and
+  // `observe` are all there is.
+  bool write_files = true;
 };
 
 struct SimulateOutcome {
-  SolveResult result;  // statistics.wall_seconds: the integration alone
+  SolveResult result;          // statistics.wall_seconds: the integration alone
   double write_seconds = 0.0;  // the observer's time: frames, energies, the player's record
   // A run that ends ok but may mislead: a scene that starts overlapping or
   // repeats springs (scene_warnings.hpp), a total energy that grew more than

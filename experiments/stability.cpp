@@ -90,8 +90,10 @@ double stability_threshold(const std::function<double(double)>& growth, double s
     stable = kdt;
   }
   if (unstable == inf) return inf;
-  // Bisect the boundary
+  // Bisect the boundary; one below 1e-6 is taken for none (growth at every
+  // step, as forward Euler's on the imaginary axis, just above round-off there)
   while (unstable - stable > 1e-7 * unstable) {
+    if (unstable < 1e-6) return 0.0;
     const double mid = 0.5 * (stable + unstable);
     (grows(growth(mid)) ? unstable : stable) = mid;
   }

@@ -5,6 +5,7 @@
 // so every method's cost is measured the same way, by the system itself.
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -38,6 +39,18 @@ class MissingCapability : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+// A run stopped from outside: by another thread, or a signal handler (the
+// Python module's Ctrl-C), through request_cancel().  Every evaluation
+// checks the flag (one relaxed load), so every method, ours and the
+// libraries', stops at its next evaluation and the exception leaves integrate().
+class Cancelled : public std::runtime_error {
+ public:
+  Cancelled() : std::runtime_error("the run was cancelled") {}
+};
+inline std::atomic<bool> cancel_requested{false};
+inline void request_cancel() { cancel_requested.store(true, std::memory_order_relaxed); }
+inline void clear_cancel() { cancel_requested.store(false, std::memory_order_relaxed); }
+
 class OdeSystem {
  public:
   virtual ~OdeSystem() = default;
@@ -48,6 +61,7 @@ class OdeSystem {
 
   // f(t, y) into dydt; both spans have dimension() entries.
   void derivative(double t, std::span<const double> y, std::span<double> dydt) const {
+    if (cancel_requested.load(std::memory_order_relaxed)) throw Cancelled();
     ++counts_.derivative;
     evaluate_derivative(t, y, dydt);
   }
@@ -60,6 +74,7 @@ class OdeSystem {
   // Dense J, row-major: J[i * n + j] = df_i / dy_j, n * n entries.
   void jacobian(double t, std::span<const double> y, std::span<double> J) const {
     if (!has_jacobian()) throw MissingCapability(name() + " has no analytic Jacobian");
+    if (cancel_requested.load(std::memory_order_relaxed)) throw Cancelled();
     ++counts_.jacobian;
     evaluate_jacobian(t, y, J);
   }
@@ -67,6 +82,7 @@ class OdeSystem {
   // Sparse J; the pattern may change between calls (collisions come and go).
   void sparse_jacobian(double t, std::span<const double> y, SparseMatrixCsr& J) const {
     if (!has_sparse_jacobian()) throw MissingCapability(name() + " has no sparse Jacobian");
+    if (cancel_requested.load(std::memory_order_relaxed)) throw Cancelled();
     ++counts_.jacobian;
     evaluate_sparse_jacobian(t, y, J);
   }

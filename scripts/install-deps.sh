@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config
   libsundials-dev libgsl-dev libeigen3-dev
-  catch2 libtomlplusplus-dev libcli11-dev libbenchmark-dev libspectra-dev nlohmann-json3-dev libgmp-dev
+  catch2 libtomlplusplus-dev libcli11-dev libbenchmark-dev libspectra-dev nlohmann-json3-dev libgmp-dev libmuparser-dev
   python3-matplotlib
   chromium                      # the browser tests of the player and the report page
   clang-14 libclang-rt-14-dev   # the scene-reader fuzzer (scripts/run-fuzz.sh)

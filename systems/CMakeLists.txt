@@ -1,6 +1,9 @@
-# Reference problems with exact solutions; they see only the ODE-system interface.
+# Reference problems with exact solutions, and users' ODE files; they see only
+# the ODE-system interface.
 add_library(stepwise_systems
   nearest_name.cpp
+  toml_guard.cpp
+  ode_file.cpp
   reference_problem.cpp
   dahlquist.cpp
   complex_dahlquist.cpp
@@ -18,6 +21,6 @@ add_library(stepwise_systems
 add_library(stepwise::systems ALIAS stepwise_systems)
 target_link_libraries(stepwise_systems
   PUBLIC stepwise::ode_system
-  PRIVATE $<BUILD_INTERFACE:stepwise::warnings>)
+  PRIVATE $<BUILD_INTERFACE:stepwise::warnings> tomlplusplus::tomlplusplus muparser::muparser)
 
 add_subdirectory(particles)

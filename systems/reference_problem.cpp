@@ -10,6 +10,12 @@ void ReferenceProblem::exact_solution(double, std::span<double>) const {
   throw std::logic_error(name() + " has no exact solution");
 }
 
+std::vector<std::string> ReferenceProblem::component_names() const {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < dimension(); ++i) names.push_back("y" + std::to_string(i));
+  return names;
+}
+
 void ReferenceProblem::declare(std::string name, double* slot, std::string unit,
                                std::string description) {
   parameters_.push_back({std::move(name), slot, std::move(unit), std::move(description)});

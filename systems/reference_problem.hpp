@@ -47,6 +47,15 @@ class ReferenceProblem : public OdeSystem {
   // A solve that ends there is a result to doubt, and says so.
   virtual std::string domain_violation(std::span<const double> /*y*/) const { return ""; }
 
+  // The names of y's components, for tables ("y0", "y1", ... unless named).
+  virtual std::vector<std::string> component_names() const;
+
+  // Quantities the exact solution keeps (an energy), by name; a solve
+  // reports how far the method let them drift.
+  virtual std::vector<std::string> invariant_names() const { return {}; }
+  virtual void invariants(double /*t*/, std::span<const double> /*y*/,
+                          std::span<double> /*values*/) const {}
+
   const std::vector<ProblemParameter>& parameters() const { return parameters_; }
   double parameter(std::string_view name) const;
   // Throws std::invalid_argument naming the parameter (and the nearest known

@@ -79,8 +79,7 @@ void add_convergence_command(CLI::App& app) {
                 << " (errors below 10x it not fitted)\n";
       c = convergence_case(*scene);
     } else {
-      problem =
-          problem_by_name(args->subject.problem, parameter_assignments(args->subject.parameters));
+      problem = problem_named(args->subject.problem, args->subject.parameters);
       c = convergence_case(*problem, args->until);
     }
     const ConvergenceSettings settings{method_list(args->methods),

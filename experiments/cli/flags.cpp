@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "experiments/method_file.hpp"
+#include "experiments/request.hpp"
 #include "integrators/solve_support.hpp"
 #include "integrators/usage_error.hpp"
 
@@ -49,6 +50,16 @@ std::vector<std::string> method_list(const std::string& list) {
   std::vector<std::string> names = split_list(list);
   for (std::string& name : names) name = method_name(name);
   return names;
+}
+
+std::unique_ptr<ReferenceProblem> problem_named(const std::string& name,
+                                                const std::vector<std::string>& assignments) {
+  std::vector<std::string> notes;
+  auto problem = problem_by_name(name, parameter_assignments(assignments), &notes);
+  for (const std::string& note : notes)
+    std::cerr << "stepwise: " << (note.find(": warning: ") == std::string::npos ? "note: " : "")
+              << note << "\n";
+  return problem;
 }
 
 std::map<std::string, double> parameter_assignments(const std::vector<std::string>& assignments) {

@@ -4,6 +4,7 @@
 // flag names ({dt_min} as --dt-min).
 
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,6 +14,8 @@ class App;
 }
 
 namespace stepwise {
+
+class ReferenceProblem;
 
 // 0: done; 1: the run failed (a solver error); 2: bad input (arguments,
 // scene, output folder), nothing written.
@@ -28,6 +31,10 @@ std::vector<std::string> method_list(const std::string& list);
 
 // --param NAME=VALUE..., each value a number.
 std::map<std::string, double> parameter_assignments(const std::vector<std::string>& assignments);
+// The problem --problem names, its --param assignments set; an ODE file's
+// notes and warnings go to stderr.
+std::unique_ptr<ReferenceProblem> problem_named(const std::string& name,
+                                                const std::vector<std::string>& assignments);
 // --setting KEY=VALUE...
 std::map<std::string, std::string> setting_assignments(const std::vector<std::string>& assignments);
 

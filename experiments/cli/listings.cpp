@@ -3,8 +3,10 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "experiments/data_paths.hpp"
 #include "experiments/method_file.hpp"
 #include "experiments/output/text_table.hpp"
+#include "experiments/request.hpp"
 #include "integrators/registry.hpp"
 #include "systems/problem_registry.hpp"
 
@@ -52,23 +54,33 @@ void add_problems_command(CLI::App& app) {
   CLI::App* command =
       app.add_subcommand("problems", "List the reference problems and their parameters");
   command->callback([] {
+    // The built-in problems, then the shipped ODE files as ode:NAME
+    std::vector<std::pair<std::string, std::unique_ptr<ReferenceProblem>>> problems;
+    for (const std::string& name : problem_names()) problems.emplace_back(name, make_problem(name));
+    for (const std::string& name : shipped_ode_names()) {
+      std::vector<std::string> notes;
+      problems.emplace_back("ode:" + name, problem_by_name("ode:" + name, {}, &notes));
+    }
     TextTable table({"problem", "n", "T", "solution", "parameters (set with --param NAME=VALUE)"});
-    for (const std::string& name : problem_names()) {
-      auto problem = make_problem(name);
+    for (const auto& [name, problem] : problems) {
       std::string parameters;
       for (const ProblemParameter& p : problem->parameters()) {
         if (!parameters.empty()) parameters += ", ";
         parameters += p.name + "=" + format_number(*p.value, 6);
         if (!p.unit.empty()) parameters += " " + p.unit;
       }
+      const char* solution = problem->has_exact_solution() ? "exact"
+                             : problem->reference_at_end() ? "reference at T"
+                                                           : "reference solve";
       table.add({name, std::to_string(problem->dimension()),
-                 format_number(problem->default_end_time(), 6),
-                 problem->has_exact_solution() ? "exact" : "reference at T", parameters});
+                 format_number(problem->default_end_time(), 6), solution, parameters});
     }
     table.print(std::cout);
     std::cout << "\n";
-    for (const std::string& name : problem_names())
-      std::cout << name << ": " << make_problem(name)->description() << "\n";
+    for (const auto& [name, problem] : problems)
+      std::cout << name << ": " << problem->description() << "\n";
+    std::cout << "\nYour own ODE: --problem FILE.toml (see " << ode_directory().string()
+              << " for examples)\n";
   });
 }
 

@@ -24,8 +24,13 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--rtol", request->rtol, "Relative tolerance of an adaptive method");
   command->add_option("--atol", request->atol, "Absolute tolerance of an adaptive method");
   command->add_option("--until", request->until, "End time (s)");
-  command->add_option("--output-every", request->output_every, "Write a frame every N steps")
-      ->check(whole_number_at_least_one);
+  CLI::Option* every =
+      command->add_option("--output-every", request->output_every, "Write a frame every N steps")
+          ->check(whole_number_at_least_one);
+  command
+      ->add_option("--frame-dt", request->frame_dt,
+                   "Write a frame every DT seconds (the method lands there)")
+      ->excludes(every);
   command->add_option("--setting", *settings,
                       "Method setting KEY=VALUE, repeatable (linear_solver=klu for CVODE)");
   command->add_option("--out", request->out, "Output folder")->capture_default_str();

@@ -1,9 +1,11 @@
-// `stepwise stability --method M1,M2 --k K ...`
+// `stepwise stability --method M1,M2 --k K ...`, `... --region`, or
+// `... --problem P` (the largest stable step on a problem's linear part).
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "commands.hpp"
 #include "experiments/output/text_table.hpp"
+#include "experiments/problem_stability.hpp"
 #include "experiments/request.hpp"
 #include "experiments/stability.hpp"
 #include "experiments/stability_region.hpp"
@@ -17,6 +19,9 @@ void add_stability_command(CLI::App& app) {
   auto out = std::make_shared<std::string>("report/out/stability");
   auto region = std::make_shared<RegionSettings>();
   auto want_region = std::make_shared<bool>(false);
+  auto problem = std::make_shared<std::string>();
+  auto parameters = std::make_shared<std::vector<std::string>>();
+  auto on_problem = std::make_shared<ProblemStabilitySettings>();
   CLI::App* command = app.add_subcommand(
       "stability", "Per-step amplification on x' = -k x and the measured stability threshold");
   command->add_option("--method", *methods, "Fixed-step methods, comma-separated")->required();
@@ -32,14 +37,49 @@ void add_stability_command(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str();
   command->add_option("--out", *out, "Output folder")->capture_default_str();
-  command->add_flag("--region", *want_region,
-                    "Measure the stability region in the complex plane instead (region.csv)");
+  CLI::Option* region_flag =
+      command->add_flag("--region", *want_region,
+                        "Measure the stability region in the complex plane instead (region.csv)");
+  command
+      ->add_option("--problem", *problem,
+                   "Instead: the largest stable step on this problem's linear part (its "
+                   "Jacobian's eigenvalues; an ODE file or a built-in problem)")
+      ->excludes(region_flag);
+  command->add_option("--param", *parameters, "Problem parameter NAME=VALUE (repeatable)");
+  command->add_option("--steps", on_problem->steps, "With --problem: steps per measurement")
+      ->capture_default_str();
   command->add_option("--re-min", region->re_min, "Region: smallest Re(z)")->capture_default_str();
   command->add_option("--re-max", region->re_max, "Region: largest Re(z)")->capture_default_str();
   command->add_option("--im-min", region->im_min, "Region: smallest Im(z)")->capture_default_str();
   command->add_option("--im-max", region->im_max, "Region: largest Im(z)")->capture_default_str();
   command->add_option("--grid", region->grid, "Region: points per axis")->capture_default_str();
-  command->callback([settings, methods, out, region, want_region] {
+  command->callback([settings, methods, out, region, want_region, problem, parameters, on_problem] {
+    if (!problem->empty()) {
+      const auto subject = problem_named(*problem, *parameters);
+      on_problem->methods = method_list(*methods);
+      const ProblemStabilityResult result = run_problem_stability(*subject, *on_problem);
+      OutputFolder folder(*out);
+      write_problem_stability(result, *on_problem, folder);
+      folder.commit();
+      std::cout << "Stability on " << result.problem << (result.linear ? "" : " (linearized)")
+                << ": the largest stable dt, from the eigenvalues of its Jacobian (spectral "
+                   "radius "
+                << format_number(result.spectral_radius, 4) << ")\n\n";
+      TextTable table(
+          {"method", "theory dt (|R(lambda dt)| <= 1)", "measured dt", "measured dt * rho"});
+      const auto shown = [](double dt) {
+        return dt == 0.0 ? std::string("none (grows at every dt)") : format_number(dt, 5);
+      };
+      for (const ProblemThreshold& t : result.thresholds)
+        table.add({t.method, shown(t.theory_dt), shown(t.measured_dt),
+                   format_number(t.measured_dt * result.spectral_radius, 5)});
+      table.print(std::cout);
+      for (const std::string& warning : result.warnings)
+        std::cerr << "stepwise: warning: " << warning << "\n";
+      std::cout << "\nwrote " << folder.final_path("problem_thresholds.csv").string() << ", "
+                << folder.final_path("eigenvalues.csv").string() << "\n";
+      return;
+    }
     if (*want_region) {
       region->methods = method_list(*methods);
       OutputFolder folder(*out);

@@ -90,8 +90,7 @@ void add_work_precision_command(CLI::App& app) {
       result = run_work_precision(*scene.system, scene.name, scene.y0, scene.T, scene.reference,
                                   settings);
     } else {
-      auto problem =
-          problem_by_name(args->subject.problem, parameter_assignments(args->subject.parameters));
+      auto problem = problem_named(args->subject.problem, args->subject.parameters);
       result = run_work_precision(*problem, settings);
     }
     write_work_precision(result, settings, folder);

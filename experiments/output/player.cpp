@@ -171,13 +171,17 @@ constexpr std::size_t max_page_springs = 1'000'000;
 }  // namespace
 
 std::string player_json(const particles::Scene& scene, const PlayerFrames& frames,
-                        const std::string& title) {
+                        const std::string& title, const PlayerEnding& ending) {
   const std::size_t D = std::size_t(scene.dimension);
   const int decimals = decimals_for(frames, D);
   const auto exact = [](std::string& out, double x) { append_exact(out, x); };
   std::string json;
   json.reserve(frames.shown() * scene.particles.size() * D * 8 + 4096);
   json += "{\"title\":" + json_string(title);
+  json += ",\"status\":" + json_string(ending.status);
+  json += ",\"message\":" + json_string(ending.message);
+  json += ",\"t_end_reached\":";
+  exact(json, ending.t_end_reached);
   json += ",\"dimension\":" + std::to_string(D);
   json += ",\"recorded_frames\":" + std::to_string(frames.recorded());
   json += ",\"t\":";
@@ -225,7 +229,7 @@ std::string player_json(const particles::Scene& scene, const PlayerFrames& frame
 
 std::string write_player(OutputFolder& folder, const particles::Scene& scene,
                          const PlayerFrames& frames, const std::string& title,
-                         const std::filesystem::path& template_path) {
+                         const PlayerEnding& ending, const std::filesystem::path& template_path) {
   std::ifstream in(template_path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
@@ -235,7 +239,8 @@ std::string write_player(OutputFolder& folder, const particles::Scene& scene,
   const std::size_t at = page.find(placeholder);
   if (at == std::string::npos)
     return "player: not written, its template " + template_path.string() + " has no " + placeholder;
-  page.replace(at, std::char_traits<char>::length(placeholder), player_json(scene, frames, title));
+  page.replace(at, std::char_traits<char>::length(placeholder),
+               player_json(scene, frames, title, ending));
   folder.open("player.html") << page;
   std::string line = "player: " + folder.final_path("player.html").string() + " (" +
                      std::to_string(frames.shown()) + (frames.shown() == 1 ? " frame" : " frames");

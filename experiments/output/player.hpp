@@ -50,28 +50,37 @@ class PlayerFrames {
   std::size_t D_, N_;
   std::size_t particle_stride_, shown_particles_;
   std::size_t max_frames_;
-  std::size_t stride_ = 1;    // store every stride_-th recorded frame
+  std::size_t stride_ = 1;  // store every stride_-th recorded frame
   std::size_t recorded_ = 0;
-  std::vector<double> t_;     // stored frames
-  std::vector<double> p_;     // D N per stored frame
-  double last_t_ = 0.0;       // the most recent recorded frame, kept apart
+  std::vector<double> t_;                   // stored frames
+  std::vector<double> p_;                   // D N per stored frame
+  double last_t_ = 0.0;                     // the most recent recorded frame, kept apart
   std::vector<double> last_p_, v_, all_p_;  // last_p_: shown particles; all_p_: every one
-  bool last_stored_ = false;  // is the most recent frame also in t_, p_?
+  bool last_stored_ = false;                // is the most recent frame also in t_, p_?
 };
 
 // Where the page template is looked for: player.html in report_directory()
 // (data_paths.hpp).
 std::filesystem::path player_template();
 
+// How the run ended, as summary.json says: a run that diverged or failed
+// says so on the page, with the time.
+struct PlayerEnding {
+  std::string status = "ok";  // ok, diverged, failed
+  std::string message;
+  double t_end_reached = 0.0;
+};
+
 // The page's data, as the JSON object the template's script reads.
 std::string player_json(const particles::Scene& scene, const PlayerFrames& frames,
-                        const std::string& title);
+                        const std::string& title, const PlayerEnding& ending = {});
 
 // Opens player.html in `folder` (committed with the folder's other files) and
 // returns a line for the user.  A template that cannot be read is not an
 // error of the run: nothing is opened and the line says why.
 std::string write_player(OutputFolder& folder, const particles::Scene& scene,
                          const PlayerFrames& frames, const std::string& title,
+                         const PlayerEnding& ending = {},
                          const std::filesystem::path& template_path = player_template());
 
 }  // namespace stepwise

@@ -6,7 +6,6 @@ add_library(stepwise_particles
   particle_system.cpp
   generators.cpp
   scene_reader.cpp
-  toml_guard.cpp
   scene_warnings.cpp
 )
 add_library(stepwise::particles ALIAS stepwise_particles)

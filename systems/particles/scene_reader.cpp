@@ -1,16 +1,17 @@
 #include "scene_reader.hpp"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <optional>
 #include <sstream>
-#include <toml++/toml.h>
 #include <vector>
 
+#include "../toml_guard.hpp"
 #include "generators.hpp"
 #include "systems/nearest_name.hpp"
-#include "toml_guard.hpp"
 
 namespace stepwise::particles {
 
@@ -18,7 +19,9 @@ SceneError::SceneError(std::string file, std::size_t line, std::size_t column,
                        const std::string& what)
     : std::invalid_argument(file + ":" + std::to_string(line) + ":" + std::to_string(column) +
                             ": " + what),
-      file_(std::move(file)), line_(line), column_(column) {}
+      file_(std::move(file)),
+      line_(line),
+      column_(column) {}
 
 namespace {
 
@@ -27,13 +30,20 @@ using Keys = std::vector<std::string>;
 // "a string", "an integer", ... for messages
 std::string type_name(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date or time";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date or time";
   }
 }
 
@@ -58,7 +68,7 @@ class SceneReader {
 
   Scene read(std::string_view text) {
     // What toml++ 3.3 would mishandle, or would cost too much (toml_guard.hpp)
-    if (const std::optional<TextFault> fault = scene_text_fault(text))
+    if (const std::optional<TextFault> fault = toml_text_fault(text))
       throw SceneError(file_, fault->at.line, fault->at.column, fault->what);
     toml::table root;
     try {
@@ -66,8 +76,9 @@ class SceneReader {
     } catch (const toml::parse_error& e) {
       fail(e.source(), std::string(e.description()));
     }
-    check_keys(root, {"dimension", "gravity", "collisions", "particles", "springs", "walls",
-                      "chains", "cloths", "ball_boxes", "simulation"},
+    check_keys(root,
+               {"dimension", "gravity", "collisions", "particles", "springs", "walls", "chains",
+                "cloths", "ball_boxes", "simulation"},
                "the scene");
     read_dimension(root);
     if (const toml::node* gravity = root.get("gravity")) read_gravity(table(*gravity, "gravity"));
@@ -119,8 +130,8 @@ class SceneReader {
     if (!node) return;
     const toml::array* array = node->as_array();
     if (!array)
-      fail(node->source(), "'" + key + "' must be an array of tables ([[" + key + "]]), not " +
-                               type_name(*node));
+      fail(node->source(),
+           "'" + key + "' must be an array of tables ([[" + key + "]]), not " + type_name(*node));
     for (const toml::node& element : *array) {
       const toml::table* t = element.as_table();
       if (!t)
@@ -128,8 +139,8 @@ class SceneReader {
                                    "]]), not " + type_name(element));
       check_keys(*t, known_keys(key), "[[" + key + "]]");
       // Whatever this table makes starts here: a fault in it is located at the table
-      origins_.push_back({scene_.particles.size(), scene_.springs.size(), scene_.walls.size(),
-                          t->source().begin});
+      origins_.push_back(
+          {scene_.particles.size(), scene_.springs.size(), scene_.walls.size(), t->source().begin});
       read(*t);
     }
   }
@@ -138,11 +149,14 @@ class SceneReader {
     static const Keys particles{"position", "velocity", "mass", "radius", "pinned"};
     static const Keys springs{"between", "stiffness", "rest_length", "damping"};
     static const Keys walls{"point", "normal"};
-    static const Keys chains{"from",   "to",        "particles", "mass",  "radius",
-                             "stiffness", "damping", "velocity", "pinned"};
-    static const Keys cloths{"corner", "edge_u", "edge_v", "rows", "columns", "mass", "radius",
-                             "stiffness", "shear_stiffness", "bending_stiffness", "damping",
-                             "pinned"};
+    static const Keys chains{"from",      "to",      "particles", "mass",  "radius",
+                             "stiffness", "damping", "velocity",  "pinned"};
+    static const Keys cloths{"corner",          "edge_u",
+                             "edge_v",          "rows",
+                             "columns",         "mass",
+                             "radius",          "stiffness",
+                             "shear_stiffness", "bending_stiffness",
+                             "damping",         "pinned"};
     static const Keys ball_boxes{"lower", "upper", "counts", "radius",
                                  "mass",  "speed", "seed",   "walls"};
     if (array == "particles") return particles;
@@ -162,10 +176,12 @@ class SceneReader {
       x = f->get();
     else
       fail(node.source(), "'" + key + "' must be a number, not " + type_name(node));
-    if (!std::isfinite(x)) fail(node.source(), "'" + key + "' must be finite, not " + number_text(x));
+    if (!std::isfinite(x))
+      fail(node.source(), "'" + key + "' must be finite, not " + number_text(x));
     // A normal is only a direction; every other number is a physical quantity
     if (key != "normal" && std::abs(x) > max_scene_number)
-      fail(node.source(), "'" + key + "' must be at most 1e100 in magnitude, not " + number_text(x) +
+      fail(node.source(), "'" + key + "' must be at most 1e100 in magnitude, not " +
+                              number_text(x) +
                               " (so that no energy or force of the scene can overflow)");
     if (bound == Bound::non_negative && x < 0.0)
       fail(node.source(), "'" + key + "' must be >= 0, not " + number_text(x));
@@ -194,8 +210,8 @@ class SceneReader {
     const auto* i = node.as_integer();
     if (!i) fail(node.source(), what + " must be an integer, not " + type_name(node));
     if (i->get() < minimum)
-      fail(node.source(), what + " must be >= " + std::to_string(minimum) + ", not " +
-                              std::to_string(i->get()));
+      fail(node.source(),
+           what + " must be >= " + std::to_string(minimum) + ", not " + std::to_string(i->get()));
     return i->get();
   }
 
@@ -218,11 +234,14 @@ class SceneReader {
   // A vector of `dimension` numbers
   Eigen::Vector3d vector(const toml::node& node, const std::string& key) const {
     const toml::array* a = node.as_array();
-    const std::string length = std::to_string(scene_.dimension) + " numbers (dimension = " +
-                               std::to_string(scene_.dimension) + ")";
-    if (!a) fail(node.source(), "'" + key + "' must be an array of " + length + ", not " + type_name(node));
+    const std::string length = std::to_string(scene_.dimension) +
+                               " numbers (dimension = " + std::to_string(scene_.dimension) + ")";
+    if (!a)
+      fail(node.source(),
+           "'" + key + "' must be an array of " + length + ", not " + type_name(node));
     if (a->size() != std::size_t(scene_.dimension))
-      fail(node.source(), "'" + key + "' must have " + length + ", not " + std::to_string(a->size()));
+      fail(node.source(),
+           "'" + key + "' must have " + length + ", not " + std::to_string(a->size()));
     Eigen::Vector3d v = Eigen::Vector3d::Zero();
     for (int k = 0; k < scene_.dimension; ++k) v[k] = real((*a)[std::size_t(k)], key);
     return v;
@@ -249,7 +268,8 @@ class SceneReader {
   void read_dimension(const toml::table& root) {
     if (const toml::node* node = root.get("dimension")) {
       const std::int64_t d = integer(*node, "'dimension'", 2);
-      if (d != 2 && d != 3) fail(node->source(), "'dimension' must be 2 or 3, not " + std::to_string(d));
+      if (d != 2 && d != 3)
+        fail(node->source(), "'dimension' must be 2 or 3, not " + std::to_string(d));
       scene_.dimension = int(d);
     }
   }
@@ -261,7 +281,8 @@ class SceneReader {
 
   void read_collisions(const toml::table& t) {
     check_keys(t, {"stiffness"}, "[collisions]");
-    scene_.collision_stiffness = real(required(t, "stiffness", "[collisions]"), "stiffness", Bound::non_negative);
+    scene_.collision_stiffness =
+        real(required(t, "stiffness", "[collisions]"), "stiffness", Bound::non_negative);
   }
 
   // mass >= 0, and > 0 unless the particle is pinned
@@ -302,8 +323,8 @@ class SceneReader {
     s.a = index(ab[0], "particle", N);
     s.b = index(ab[1], "particle", N);
     if (s.a == s.b)
-      fail(between.source(), "a spring needs two different particles, not " + std::to_string(s.a) +
-                                 " twice");
+      fail(between.source(),
+           "a spring needs two different particles, not " + std::to_string(s.a) + " twice");
     s.k = real(required(t, "stiffness", "[[springs]]"), "stiffness", Bound::non_negative);
     const Eigen::Vector3d& p_a = scene_.particles[s.a].position;
     const Eigen::Vector3d& p_b = scene_.particles[s.b].position;
@@ -333,7 +354,8 @@ class SceneReader {
   // Runs a generator; what it made must be finite (huge coordinates can overflow)
   template <class Generator>
   void generate(const toml::table& t, Generator&& make) {
-    const std::size_t first_particle = scene_.particles.size(), first_spring = scene_.springs.size();
+    const std::size_t first_particle = scene_.particles.size(),
+                      first_spring = scene_.springs.size();
     make();
     for (std::size_t i = first_particle; i < scene_.particles.size(); ++i)
       if (!scene_.particles[i].position.allFinite() || !scene_.particles[i].velocity.allFinite() ||
@@ -396,19 +418,22 @@ class SceneReader {
     const toml::node& upper = required(t, "upper", "[[ball_boxes]]");
     box.upper = vector(upper, "upper");
     for (int k = 0; k < scene_.dimension; ++k)
-      if (!(box.upper[k] > box.lower[k])) fail(upper.source(), "'upper' must exceed 'lower' in every coordinate");
+      if (!(box.upper[k] > box.lower[k]))
+        fail(upper.source(), "'upper' must exceed 'lower' in every coordinate");
     const toml::array& counts =
         array(required(t, "counts", "[[ball_boxes]]"), "counts", std::size_t(scene_.dimension));
     double total = 1.0;
     for (int k = 0; k < scene_.dimension; ++k) {
-      box.counts[std::size_t(k)] = std::size_t(integer(counts[std::size_t(k)], "each of 'counts'", 1));
+      box.counts[std::size_t(k)] =
+          std::size_t(integer(counts[std::size_t(k)], "each of 'counts'", 1));
       total *= double(box.counts[std::size_t(k)]);
     }
     reserve(total, 0, t);
     box.radius = real_at(t, "radius", Bound::positive).value_or(0.0);
     box.mass = real_at(t, "mass", Bound::positive).value_or(1.0);
     box.speed = real_at(t, "speed", Bound::non_negative).value_or(0.0);
-    if (const toml::node* seed = t.get("seed")) box.seed = std::uint64_t(integer(*seed, "'seed'", 0));
+    if (const toml::node* seed = t.get("seed"))
+      box.seed = std::uint64_t(integer(*seed, "'seed'", 0));
     if (const toml::node* walls = t.get("walls")) box.walls = boolean(*walls, "walls");
     generate(t, [&] { add_ball_box(scene_, box); });
   }
@@ -466,9 +491,9 @@ Scene read_scene_file(const std::filesystem::path& path) {
   const std::uintmax_t bytes = std::filesystem::file_size(path, error);
   if (error) throw SceneError(name, 1, 1, "cannot read the scene: " + error.message());
   if (bytes > max_scene_file_bytes)
-    throw SceneError(name, 1, 1, "the scene file is " + std::to_string(bytes) +
-                                     " bytes, more than the limit of " +
-                                     std::to_string(max_scene_file_bytes));
+    throw SceneError(name, 1, 1,
+                     "the scene file is " + std::to_string(bytes) +
+                         " bytes, more than the limit of " + std::to_string(max_scene_file_bytes));
   std::ifstream in(path, std::ios::binary);
   std::string text(bytes, '\0');
   if (!in.read(text.data(), std::streamsize(bytes)))

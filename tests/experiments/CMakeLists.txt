@@ -11,6 +11,7 @@ stepwise_add_test_program(test_experiments
     player_test.cpp
     registered_method_test.cpp
     method_files_test.cpp
+    ode_files_test.cpp
   LIBRARIES stepwise::experiments)
 
 # The `stepwise` program itself, run as a child process: bad input, interrupts.
@@ -21,6 +22,7 @@ stepwise_add_test_program(test_cli
     interrupt_test.cpp
     step_control_test.cpp
     method_file_cli_test.cpp
+    ode_file_cli_test.cpp
   LIBRARIES)
 target_compile_definitions(test_cli PRIVATE STEPWISE_BINARY="$<TARGET_FILE:stepwise>"
                            STEPWISE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

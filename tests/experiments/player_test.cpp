@@ -147,7 +147,7 @@ TEST_CASE(
   {
     OutputFolder out(folder);
     out.open("trajectory.csv") << "t\n0\n";
-    line = write_player(out, run.scene, run.frames, "three particles", missing);
+    line = write_player(out, run.scene, run.frames, "three particles", {}, missing);
     out.commit();
   }
   CHECK(line == "player: not written, its template " + missing.string() + " cannot be read");

@@ -11,7 +11,7 @@ set(particles ${PROJECT_SOURCE_DIR}/systems/particles)
 add_executable(fuzz_scene_reader
   scene_reader_fuzz.cpp
   ${particles}/scene_reader.cpp
-  ${particles}/toml_guard.cpp
+  ${PROJECT_SOURCE_DIR}/systems/toml_guard.cpp
   ${particles}/scene.cpp
   ${particles}/generators.cpp
   ${particles}/particle_system.cpp
@@ -23,4 +23,21 @@ set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 target_compile_options(fuzz_scene_reader PRIVATE ${fuzz_flags} -fno-omit-frame-pointer -g)
 target_link_options(fuzz_scene_reader PRIVATE ${fuzz_flags})
 target_link_libraries(fuzz_scene_reader PRIVATE stepwise::ode_system Eigen3::Eigen
+                      stepwise::warnings)
+
+# The ODE-file reader: its sources and toml++ instrumented, muparser (a
+# Debian shared library) not.
+set(systems ${PROJECT_SOURCE_DIR}/systems)
+add_executable(fuzz_ode_file
+  ode_file_fuzz.cpp
+  ${systems}/ode_file.cpp
+  ${systems}/toml_guard.cpp
+  ${systems}/reference_problem.cpp
+  ${systems}/nearest_name.cpp
+)
+target_include_directories(fuzz_ode_file PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(fuzz_ode_file PRIVATE TOML_HEADER_ONLY=1)
+target_compile_options(fuzz_ode_file PRIVATE ${fuzz_flags} -fno-omit-frame-pointer -g)
+target_link_options(fuzz_ode_file PRIVATE ${fuzz_flags})
+target_link_libraries(fuzz_ode_file PRIVATE stepwise::ode_system muparser::muparser
                       stepwise::warnings)

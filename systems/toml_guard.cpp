@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-namespace stepwise::particles {
+namespace stepwise {
 namespace {
 
 // Where the lexer is: in code, a comment, or one of TOML's four strings
@@ -14,12 +14,12 @@ std::string non_ascii_message(std::string_view text, std::size_t offset) {
   char byte[8];
   std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(text[offset]));
   return std::string("a non-ASCII character (byte ") + byte +
-         "): a scene file is ASCII outside its # comments";
+         "): stepwise reads ASCII outside # comments";
 }
 
 }  // namespace
 
-std::optional<TextFault> scene_text_fault(std::string_view text) {
+std::optional<TextFault> toml_text_fault(std::string_view text) {
   Lexeme in = Lexeme::code;
   std::size_t i = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
   std::size_t line = 1, line_start = i;
@@ -105,23 +105,28 @@ std::optional<TextFault> scene_text_fault(std::string_view text) {
         }
         break;
       case Lexeme::basic:
-        if (c == '\\' && i + 1 < text.size() && !non_ascii(text[i + 1]) && text[i + 1] != '\n') ++i;
-        else if (c == '"') in = Lexeme::code;
+        if (c == '\\' && i + 1 < text.size() && !non_ascii(text[i + 1]) && text[i + 1] != '\n')
+          ++i;
+        else if (c == '"')
+          in = Lexeme::code;
         break;
       case Lexeme::literal:
         if (c == '\'') in = Lexeme::code;
         break;
       case Lexeme::multi_line_basic:
-        if (c == '\\' && i + 1 < text.size() && !non_ascii(text[i + 1]) && text[i + 1] != '\n') ++i;
-        else if (rest.starts_with("\"\"\"")) close_multi_line('"');
+        if (c == '\\' && i + 1 < text.size() && !non_ascii(text[i + 1]) && text[i + 1] != '\n')
+          ++i;
+        else if (rest.starts_with("\"\"\""))
+          close_multi_line('"');
         break;
       case Lexeme::multi_line_literal:
         if (rest.starts_with("'''")) close_multi_line('\'');
         break;
-      case Lexeme::comment: break;
+      case Lexeme::comment:
+        break;
     }
   }
   return std::nullopt;
 }
 
-}  // namespace stepwise::particles
+}  // namespace stepwise

@@ -22,7 +22,7 @@
 #include <string>
 #include <string_view>
 
-namespace stepwise::particles {
+namespace stepwise {
 
 inline constexpr std::size_t max_toml_depth = 64;
 inline constexpr std::size_t max_toml_tables = 1'000'000;
@@ -38,6 +38,6 @@ struct TextFault {
 };
 
 // The first of the faults above, if any; a UTF-8 byte-order mark at the start is allowed.
-std::optional<TextFault> scene_text_fault(std::string_view text);
+std::optional<TextFault> toml_text_fault(std::string_view text);
 
-}  // namespace stepwise::particles
+}  // namespace stepwise
