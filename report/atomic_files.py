@@ -48,10 +48,21 @@ def _parent_alive():
     return _parent is None or os.getppid() == _parent
 
 
+def _current_umask():
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+_umask = _current_umask()
+
+
 def replace_atomically(path, write, mode="wb"):
     folder = os.path.dirname(path) or "."
     descriptor, temporary = tempfile.mkstemp(dir=folder, prefix="." + os.path.basename(path) + ".tmp-")
     try:
+        # mkstemp makes it 0600; a figure is as readable as any file the user makes
+        os.fchmod(descriptor, 0o666 & ~_umask)
         # Text as UTF-8 whatever the locale; a byte no path could decode (a folder
         # named with one) is written as a replacement, not a crash
         text = {} if "b" in mode else {"encoding": "utf-8", "errors": "replace"}

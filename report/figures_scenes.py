@@ -1,172 +1,218 @@
-"""Figures from simulated scenes: work-precision (from the work-precision
-table), energy over time, the stiff chain under each method, and snapshots
-of the cloth and the bouncing balls."""
+"""Figures of simulated scenes, from simulate runs or a folder of them (one
+sub-folder per method): the total energy over time of every run; for a
+scene with a shape to see (SHAPE_PARTICLES or more particles) four frames of
+one run; for a smaller one the motion of its last particle under each run.
+Titles, steps and stops come from each run's summary.json."""
 
-import json
 import math
 import os
 
 import matplotlib.pyplot as plt
 from matplotlib.collections import LineCollection
 
-from style import method_style
-from tables import by_method, number, provenance, read_csv
+import curves
+import run_kinds
+from figure_spec import Figure
+from labels import distinct_names, scene_title, seconds, steps
+from style import looks, sparse_symlog_ticks
+from tables import number, read_csv, read_json
+
+SHAPE_PARTICLES = 50
+# The run whose frames are shown: the first of these that ended ok, else the first ok
+SNAPSHOT_PREFERENCE = ["rk4", "dopri5", "cvode:bdf", "verlet"]
+
+
+class Run:
+    def __init__(self, path, label):
+        self.path = os.path.normpath(path)
+        self.summary = read_json(os.path.join(path, "summary.json"))
+        self.method = self.summary.get("method", os.path.basename(path))
+        self.label = label if self.method in label else f"{label} ({self.method})"
+        self.ok = self.summary.get("status", "ok") == "ok"
+
+    def table(self, name):
+        return read_csv(os.path.join(self.path, name))
+
+    def stop_note(self, rows):
+        """'' for a run that ended ok, else where it stopped, from summary.json."""
+        if self.ok:
+            return ""
+        t = self.summary.get("t_end_reached", number(rows[-1]["t"]) if rows else math.nan)
+        return f"{self.summary.get('status', '?')} at t = {seconds(t)}"
+
+    def particles(self):
+        if "particles" in self.summary:
+            return int(self.summary["particles"])
+        rows = self.table("trajectory.csv")
+        return sum(1 for r in rows if r["t"] == rows[0]["t"])
 
 
 def _runs(folder):
-    """{method: run folder} of a scene-runs folder (one sub-folder per method)."""
-    runs = {}
-    if not os.path.isdir(folder):
-        return runs
-    for entry in sorted(os.listdir(folder)):
-        path = os.path.join(folder, entry)
-        if os.path.isfile(os.path.join(path, "summary.json")):
-            runs[entry] = path
-    return runs
+    return [folder] if "simulate" in run_kinds.detect(folder) else run_kinds.scene_runs(folder)
 
 
-def _summary(run):
-    with open(os.path.join(run, "summary.json"), encoding="utf-8") as f:
-        return json.load(f)
+def _scenes(runs):
+    return ", ".join(dict.fromkeys(scene_title(r.summary) for r in runs))
 
 
-def work_precision(out, save):
-    folder = os.path.join(out, "work-precision")
-    path = os.path.join(folder, "work_precision.csv")
-    if not os.path.exists(path):
-        return
-    rows = read_csv(path)
-    fig, (ax_time, ax_evals) = plt.subplots(1, 2, figsize=(13.5, 5.6), sharey=True)
-    for method, group in by_method(rows).items():
-        good = [r for r in group if math.isfinite(number(r["error"])) and number(r["error"]) > 0]
-        if not good:
-            continue
-        st = method_style(method)
-        errors = [number(r["error"]) for r in good]
-        ax_time.loglog([number(r["wall_seconds"]) for r in good], errors, label=method, **st)
-        ax_evals.loglog([number(r["rhs_evals"]) for r in good], errors, label=method, **st)
-    ax_time.set_xlabel("wall time per solve (s, median of repeats)")
-    ax_evals.set_xlabel("derivative evaluations")
-    ax_time.set_ylabel("global error at T (max-norm)")
-    ax_evals.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
-    problem = rows[0]["problem"] if rows else "?"
-    fig.suptitle(f"Work-precision on {problem}: what accuracy costs")
-    caption = ("Each point is one solve: a fixed dt for our fixed-step methods, a tolerance "
-               "rtol = atol for the adaptive ones (CVODE, GSL, dopri5). Lower left is better. "
-               "Derivative evaluations are the machine-independent cost; wall time adds the "
-               "linear algebra and overheads. High-order methods win at tight accuracy, "
-               "low-order ones only at loose accuracy.")
-    save(fig, "work-precision", f"Work-precision on {problem}", caption,
-         [os.path.relpath(path)], provenance(folder, "work_precision"))
+def _label(run, *notes):
+    notes = "; ".join(n for n in notes if n)
+    return f"{run.label} ({notes})" if notes else run.label
 
 
-def energy(out, save, scene, title):
-    folder = os.path.join(out, f"energy-{scene}")
-    runs = _runs(folder)
-    if not runs:
-        return
+def _energy(runs, title):
+    series = []
+    for run in runs:
+        rows = run.table("energy.csv")
+        if rows:
+            E0 = number(rows[0]["total"])
+            series.append((run, [number(r["t"]) for r in rows],
+                           [number(r["total"]) - E0 for r in rows], run.stop_note(rows)))
+    largest = max((abs(e) for _, _, E, _ in series for e in E), default=0.0)
+    # Linear within a thousandth of the largest change, at most 1e-4 J
+    linthresh = min(1e-4, 10.0 ** math.floor(math.log10(1e-3 * largest))) if largest > 0 else 1e-4
+    step, own_steps = steps([s[0].summary for s in series])
     fig, ax = plt.subplots()
-    for method, run in runs.items():
-        rows = read_csv(os.path.join(run, "energy.csv"))
-        if not rows:
-            continue
-        E0 = number(rows[0]["total"])
-        t = [number(r["t"]) for r in rows]
-        E = [number(r["total"]) - E0 for r in rows]
-        st = method_style(method)
-        status = _summary(run).get("status", "ok")
-        label = method if status == "ok" else f"{method} ({status} at t = {t[-1]:.3g} s)"
-        ax.plot(t, E, color=st["color"], linestyle=st["linestyle"], label=label)
-    ax.set_yscale("symlog", linthresh=1e-4)
+    ax.set_yscale("symlog", linthresh=linthresh)
+    drawn = []
+    for (run, t, E, note), look, own in zip(series, looks([s[0].method for s in series]),
+                                            own_steps):
+        drawn.append({"name": run.label, "x": t, "y": E, "label": _label(run, own, note),
+                      "look": look})
+        if note:
+            ax.plot(t[-1], E[-1], marker="X", markersize=12, color=look["color"], linestyle="none")
+    curves.draw(ax, drawn)
+    sparse_symlog_ticks(ax, linthresh)
     ax.set_xlabel("time t (s)")
     ax.set_ylabel("E(t) - E(0)  (J)")
-    ax.set_title(title)
+    ax.set_title(title or f"Energy drift: {_scenes(runs)}" + (f" ({step})" if step else ""))
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
-    caption = (f"Total energy change over time on the {scene} scene, one run per method at the "
-               "same dt. Forward Euler pumps energy in (factor 1 + (w dt)^2 per step on a "
-               "spring); backward Euler drains it; the symplectic methods (symplectic Euler, "
-               "Verlet) keep it bounded, oscillating about its start; RK4 drifts slowly. "
-               "The axis is linear near zero and logarithmic beyond.")
-    save(fig, f"energy-{scene}", title, caption,
-         [os.path.relpath(os.path.join(run, "energy.csv")) for run in runs.values()],
-         provenance(next(iter(runs.values())), "summary"))
+    caption = (f"Total energy change over time on {_scenes(runs)}, one curve per run"
+               + (f" ({step})" if step else "") + ". On an undamped oscillator forward Euler "
+               "pumps energy in (a factor 1 + (w dt)^2 per step), backward Euler drains it, the "
+               "symplectic methods (symplectic Euler, Verlet) keep it bounded about its start "
+               "and RK4 drifts slowly. X marks where a run stopped. The axis is linear within "
+               f"{linthresh:g} J of zero and logarithmic beyond.")
+    return (fig, title or f"Energy drift: {_scenes(runs)}", caption,
+            [os.path.relpath(os.path.join(r.path, "energy.csv")) for r in runs], runs[0].summary)
 
 
-def stiff_chain(out, save):
-    folder = os.path.join(out, "stiff-chain")
-    runs = _runs(folder)
-    if not runs:
-        return
-    fig, ax = plt.subplots()
-    for method, run in runs.items():
-        rows = read_csv(os.path.join(run, "trajectory.csv"))
+def _motion(runs, title):
+    paths = []
+    for run in runs:
+        rows = run.table("trajectory.csv")
         last = max(int(r["particle"]) for r in rows)
-        tip = [r for r in rows if int(r["particle"]) == last]
-        t = [number(r["t"]) for r in tip]
-        y = [number(r["y"]) for r in tip]
-        st = method_style(method)
-        summary = _summary(run)
-        status = summary.get("status", "ok")
-        label = method if status == "ok" else f"{method}: {status} at t = {t[-1]:.3g} s"
-        ax.plot(t, y, color=st["color"], linestyle=st["linestyle"], label=label)
-        if status != "ok":
-            ax.plot(t[-1], y[-1], marker="X", markersize=12, color=st["color"], linestyle="none")
+        paths.append((run, [r for r in rows if int(r["particle"]) == last], last))
+    # The coordinate the last particle moves most along, and its range, over the
+    # runs that ended ok (a blow-up would set both)
+    steady = [p for p in paths if p[0].ok] or paths
+
+    def values(a):
+        return [number(r[a]) for _, tip, _ in steady for r in tip]
+    axis = max((a for a in ("x", "y", "z") if a in paths[0][1][0]),
+               key=lambda a: max(values(a)) - min(values(a)))
+    lo, hi = min(values(axis)), max(values(axis))
+    pad = 0.15 * ((hi - lo) or max(abs(hi), 1.0))
+    step, own_steps = steps([p[0].summary for p in paths])
+    fig, ax = plt.subplots()
+    ax.set_ylim(lo - pad, hi + pad)
+    drawn = []
+    for (run, tip, _), look, own in zip(paths, looks([p[0].method for p in paths]), own_steps):
+        t, q = [number(r["t"]) for r in tip], [number(r[axis]) for r in tip]
+        note = run.stop_note(tip)
+        drawn.append({"name": run.label, "x": t, "y": q, "label": _label(run, own, note),
+                      "look": look})
+        if note:  # at the edge when the run left the axes
+            ax.plot(t[-1], min(max(q[-1], lo - pad), hi + pad), marker="X", markersize=12,
+                    color=look["color"], linestyle="none", clip_on=False)
+    curves.draw(ax, drawn)
+    ax.set_ylim(lo - pad, hi + pad)
     ax.set_xlabel("time t (s)")
-    ax.set_ylabel("height of the chain's free end (m)")
-    ax.set_title("A stiff chain (k = 1e6 N/m) at dt = 2e-3 s")
+    ax.set_ylabel(f"{axis} of particle {paths[0][2]}, the last (m)")
+    ax.set_title(title or f"{_scenes(runs)}: the last particle" + (f" ({step})" if step else ""))
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
-    caption = ("The same stiff chain, the same step dt = 2e-3 s for every fixed-step method "
-               "(cvode:bdf adapts its own). The links vibrate at up to 2800 1/s: explicit "
-               "methods need dt below about 1e-3 s and blow up (X marks where the run was "
-               "stopped as diverged), while the implicit methods and BDF follow the slow swing.")
-    save(fig, "stiff-chain", "The hard case: a stiff chain", caption,
-         [os.path.relpath(os.path.join(run, "trajectory.csv")) for run in runs.values()], {})
+    caption = (f"The last particle of {_scenes(runs)} along {axis}, under each run"
+               + (f" ({step})" if step else "") + ", from trajectory.csv. X marks where a run "
+               "stopped: a method whose step is beyond its stability limit for the scene's "
+               "fastest mode blows up, while a stable one follows the slow motion.")
+    return (fig, title or f"The last particle of {_scenes(runs)}", caption,
+            [os.path.relpath(os.path.join(r.path, "trajectory.csv")) for r in runs],
+            runs[0].summary)
 
 
-def _frames(rows):
+def _snapshot_run(runs):
+    ok = [r for r in runs if r.ok] or runs
+    return next((r for m in SNAPSHOT_PREFERENCE for r in ok if r.method == m), ok[0])
+
+
+def _snapshots(run, title):
     frames = {}
-    for r in rows:
+    for r in run.table("trajectory.csv"):
         frames.setdefault(number(r["t"]), []).append(r)
-    return frames
-
-
-def snapshots(out, save, folder_name, method, title, view):
-    run = os.path.join(out, folder_name, method)
-    path = os.path.join(run, "trajectory.csv")
-    if not os.path.exists(path):
-        return
-    frames = _frames(read_csv(path))
-    springs_path = os.path.join(out, folder_name, "springs.csv")
-    springs = [(int(r["a"]), int(r["b"])) for r in read_csv(springs_path)] \
-        if os.path.exists(springs_path) else []
+    # springs.csv beside the run, or beside the runs of a report folder
+    beside = [os.path.join(f, "springs.csv") for f in (run.path, os.path.dirname(run.path))]
+    springs = next(([(int(r["a"]), int(r["b"])) for r in read_csv(path)]
+                    for path in beside if os.path.exists(path)), [])
     times = sorted(frames)
     chosen = [times[round(i * (len(times) - 1) / 3)] for i in range(4)]
-    fig, axes = plt.subplots(1, 4, figsize=(15, 4.4), sharex=True, sharey=True)
-    colour = method_style(method)["color"]
+    points = {t: sorted(frames[t], key=lambda r: int(r["particle"])) for t in chosen}
+    xs = [number(r["x"]) for t in chosen for r in points[t]]
+    ys = [number(r["y"]) for t in chosen for r in points[t]]
+    # Equal scales on both axes, padded; a flat shape still gets some height
+    width = (max(xs) - min(xs)) or 1.0
+    height = max(max(ys) - min(ys), 0.2 * width)
+    x_mid, y_mid = (max(xs) + min(xs)) / 2, (max(ys) + min(ys)) / 2
+    pad = 0.06 * max(width, height)
+    panel = 3.5  # inches wide, as high as the shape needs up to 4.5
+    panel_height = min(panel * (height + 2 * pad) / (width + 2 * pad), 4.5)
+    fig, axes = plt.subplots(1, 4, figsize=(4 * panel + 1.2, panel_height + 1.7), sharex=True,
+                             sharey=True, layout="constrained")
+    colour = looks([run.method])[0]["color"]
     for ax, t in zip(axes, chosen):
-        frame = sorted(frames[t], key=lambda r: int(r["particle"]))
-        xs = [number(r[view[0]]) for r in frame]
-        ys = [number(r[view[1]]) for r in frame]
+        x = [number(r["x"]) for r in points[t]]
+        y = [number(r["y"]) for r in points[t]]
         if springs:
-            ax.add_collection(LineCollection([[(xs[a], ys[a]), (xs[b], ys[b])] for a, b in springs],
+            ax.add_collection(LineCollection([[(x[a], y[a]), (x[b], y[b])] for a, b in springs],
                                              colors="0.6", linewidths=0.5))
-        ax.plot(xs, ys, "o", color=colour, markersize=3 if len(xs) > 200 else 6)
-        ax.set_title(f"t = {t:.2f} s")
+        ax.plot(x, y, "o", color=colour, markersize=3 if len(x) > 200 else 5)
+        ax.set_xlim(x_mid - width / 2 - pad, x_mid + width / 2 + pad)
+        ax.set_ylim(y_mid - height / 2 - pad, y_mid + height / 2 + pad)
         ax.set_aspect("equal")
-        ax.set_xlabel(f"{view[0]} (m)")
-    axes[0].set_ylabel(f"{view[1]} (m)")
-    fig.suptitle(title)
-    caption = (f"Four frames of the {folder_name.replace('-', ' ')} scene simulated with "
-               f"{method}, from its trajectory.csv (particles as dots, springs as grey lines).")
-    save(fig, f"snapshots-{folder_name}", title, caption, [os.path.relpath(path)], {})
+        ax.set_title(f"t = {t:.3g} s")
+        ax.set_xlabel("x (m)")
+    axes[0].set_ylabel("y (m)")
+    step = steps([run.summary])[0]
+    scene = scene_title(run.summary)
+    fig.suptitle(title or f"{scene} under {run.method}" + (f" ({step})" if step else ""))
+    caption = (f"Four frames of {scene} simulated with {run.method}"
+               + (f" ({step})" if step else "") + ", from its trajectory.csv (particles as "
+               "dots" + (", springs as grey lines" if springs else "") + ", in the x-y plane).")
+    return (fig, title or f"{scene} under {run.method}", caption,
+            [os.path.relpath(os.path.join(run.path, "trajectory.csv"))], run.summary)
 
 
-def render(out, save):
-    work_precision(out, save)
-    energy(out, save, "spring", "Energy drift: a mass on a spring (w dt = 0.2)")
-    energy(out, save, "cloth", "Energy drift: a hanging cloth (dt = 1e-3 s)")
-    stiff_chain(out, save)
-    snapshots(out, save, "energy-cloth", "rk4", "A 32 x 32 cloth falling from two corners (rk4)",
-              ("x", "y"))
-    snapshots(out, save, "bouncing-balls", "rk4", "Bouncing balls with penalty collisions (rk4)",
-              ("x", "y"))
+def figures(folders):
+    """Energy of every run; per folder given, snapshots of one of its runs when its
+    scene has a shape to see, else (per scene) the motion of the last particle."""
+    groups = [(folder, _runs(folder)) for folder in folders]
+    labels = iter(distinct_names([p for _, paths in groups for p in paths]))
+    groups = [(folder, [Run(p, next(labels)) for p in paths]) for folder, paths in groups]
+    runs = [r for _, group in groups for r in group]
+    F = os.path.basename(os.path.normpath(folders[0]))
+    energy_name = F if F.startswith("energy-") else f"energy-{F}"
+    found = [Figure("energy", energy_name, lambda title: _energy(runs, title))]
+    small = {}
+    for folder, group in groups:
+        if group[0].particles() >= SHAPE_PARTICLES:
+            run = _snapshot_run(group)
+            name = os.path.basename(os.path.normpath(folder))
+            found.append(Figure("snapshots" if len(groups) == 1 else f"snapshots-{name}",
+                                f"snapshots-{name}", lambda title, run=run: _snapshots(run, title)))
+        else:
+            for run in group:
+                small.setdefault(run.summary.get("scene", ""), []).append(run)
+    for scene, group in small.items():
+        kind = "motion" if len(small) == 1 else f"motion-{scene_title(group[0].summary)}"
+        found.append(Figure(kind, F if F != energy_name else f"motion-{F}",
+                            lambda title, group=group: _motion(group, title)))
+    return found

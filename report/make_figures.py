@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Render every figure whose tables exist in an output folder of `stepwise
 report` (or of single experiments), as PDF (vector), SVG and PNG (200 dpi),
-into OUT/figures/, with a manifest figures.json that the page reads.
+into OUT/figures/, with a manifest figures.json that the page reads.  Each
+folder's kind is told by its tables (run_kinds.py), whatever its name.
 
     /usr/bin/python3 report/make_figures.py [--quiet] [--] report/out
 
@@ -20,16 +21,27 @@ if __name__ == "__main__":
     atomic_files.guard_parent()  # before the slow imports: a parent may die during them
 
 import style  # noqa: E402
-import figures_convergence  # noqa: E402
-import figures_stability  # noqa: E402
-import figures_regions  # noqa: E402
-import figures_scenes  # noqa: E402
-import figures_method_lab  # noqa: E402
+import figures  # noqa: E402
 import make_page  # noqa: E402
+import run_kinds  # noqa: E402
 
-# Each module has render(out_dir, save) -> list of figures it made.
-MODULES = [figures_convergence, figures_stability, figures_regions, figures_scenes,
-           figures_method_lab]
+
+def render(out, save):
+    """Every figure of every run in out and its sub-folders, whatever their
+    names, in the page's order of kinds, each passed to
+    save(fig, name, title, caption, sources, provenance); a name that two
+    folders' figures share gets the second folder's name."""
+    names = set()
+    order = list(figures.FIGURES)
+    for folder, kinds in sorted(run_kinds.scan(out), key=lambda fk: min(map(order.index, fk[1]))):
+        for function, folders in figures.grouped([(folder, kinds)]):
+            for figure in function(folders):
+                name = figure.name
+                if name in names:
+                    name = f"{name}-{os.path.basename(os.path.normpath(folder))}"
+                names.add(name)
+                fig, title, caption, sources, experiment = figure.draw(None)
+                save(fig, name, title, caption, sources, experiment)
 
 
 def main():
@@ -59,8 +71,7 @@ def main():
         if not args.quiet:
             print(f"figure: {os.path.join(figure_dir, name)}.{{pdf,svg,png}}")
 
-    for module in MODULES:
-        module.render(args.out, save)
+    render(args.out, save)
     atomic_files.replace_atomically(os.path.join(figure_dir, "figures.json"),
                                     lambda file: json.dump(manifest, file, indent=2), mode="w")
     make_page.write_page(args.out, manifest)

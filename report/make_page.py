@@ -5,12 +5,13 @@ import html
 import os
 
 import atomic_files
-from tables import folders_with, number, read_csv
+from run_kinds import folders_of
+from tables import number, read_csv
 
 
 def _orders_table(out):
     rows = []
-    for folder in folders_with(out, "orders.csv"):
+    for folder in folders_of(out, "convergence"):
         rows += read_csv(os.path.join(folder, "orders.csv"))
     if not rows:
         return ""
@@ -33,7 +34,7 @@ DAHLQUIST = "x' = -k x"  # the test equation of tables written before it was a c
 
 def _thresholds_table(out):
     rows = []
-    for folder in folders_with(out, "thresholds.csv"):
+    for folder in folders_of(out, "stability"):
         rows += read_csv(os.path.join(folder, "thresholds.csv"))
     if not rows:
         return ""

@@ -11,6 +11,11 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
+def rows_of(path):
+    """The rows of a table that may be absent: none then."""
+    return read_csv(path) if os.path.exists(path) else []
+
+
 def number(text):
     try:
         return float(text)
@@ -18,24 +23,15 @@ def number(text):
         return math.nan
 
 
-def provenance(folder, experiment):
-    path = os.path.join(folder, f"{experiment}.json")
-    if not os.path.exists(path):
-        return {}
+def read_json(path):
     with open(path, encoding="utf-8") as f:
         return json.load(f)
 
 
-def folders_with(out, filename):
-    """Sub-folders of out (and out itself) that hold `filename`, sorted."""
-    found = []
-    for entry in sorted(os.listdir(out)):
-        folder = os.path.join(out, entry)
-        if os.path.isfile(os.path.join(folder, filename)):
-            found.append(folder)
-    if os.path.isfile(os.path.join(out, filename)):
-        found.append(out)
-    return found
+def provenance(folder, experiment):
+    """The provenance JSON an experiment wrote beside its tables ({} if none)."""
+    path = os.path.join(folder, f"{experiment}.json")
+    return read_json(path) if os.path.exists(path) else {}
 
 
 def by_method(rows):

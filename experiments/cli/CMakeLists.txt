@@ -13,6 +13,8 @@ add_library(stepwise_cli
   solve_command.cpp
   work_precision_command.cpp
   describe_command.cpp
+  plot_command.cpp
+  figure_scripts.cpp
 )
 add_library(stepwise::cli ALIAS stepwise_cli)
 target_link_libraries(stepwise_cli

@@ -29,6 +29,7 @@ int run_command_line(int argc, char** argv) {
   add_solve_command(app);
   add_work_precision_command(app);
   add_describe_command(app);
+  add_plot_command(app);
   // Numbers as typed: decimal only, for every option of every subcommand
   for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; }))
     for (CLI::Option* option : command->get_options()) {

@@ -18,5 +18,6 @@ void add_step_limit_command(CLI::App& app);      // step_limit_command.cpp
 void add_solve_command(CLI::App& app);           // solve_command.cpp
 void add_work_precision_command(CLI::App& app);  // work_precision_command.cpp
 void add_describe_command(CLI::App& app);        // describe_command.cpp
+void add_plot_command(CLI::App& app);            // plot_command.cpp
 
 }  // namespace stepwise

@@ -20,6 +20,15 @@ if(STEPWISE_PYTHON)
   add_test(NAME "the figure scripts replace a file whole, through a temporary that follows no planted link"
            COMMAND ${STEPWISE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/atomic_files_check.py
                    --source ${PROJECT_SOURCE_DIR})
+  add_test(NAME "every figure drawn from the fixture tables matches its baseline image"
+           COMMAND ${STEPWISE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/figures_baseline_check.py
+                   --source ${PROJECT_SOURCE_DIR})
+  add_test(NAME "plot_runs draws every kind of run whatever its folder's name, and names a folder it cannot draw"
+           COMMAND ${STEPWISE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_runs_check.py
+                   --stepwise $<TARGET_FILE:stepwise> --source ${PROJECT_SOURCE_DIR})
+  set_tests_properties("every figure drawn from the fixture tables matches its baseline image"
+                       "plot_runs draws every kind of run whatever its folder's name, and names a folder it cannot draw"
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 else()
   message(STATUS "browser tests: no python3, not registered")
 endif()

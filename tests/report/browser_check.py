@@ -5,7 +5,9 @@
         `stepwise simulate cloth.toml --until 0.2` into a scratch folder; its
         player.html refers to nothing outside itself, loads without a script
         error, draws frame 0 (canvas not blank), and its slider moves to the
-        last frame and changes the drawing (the page's ?selftest=1 verdict).
+        last frame and changes the drawing (the page's ?selftest=1 verdict);
+        then forward Euler through the stiff chain, whose page must say that
+        the run diverged and when (summary.json's t_end_reached).
     browser_check.py page --stepwise BIN
         `stepwise report --quick` into a scratch folder; its index.html shows
         at least one figure and every <img> has loaded (naturalWidth > 0).
@@ -123,7 +125,28 @@ def check_player(args, scratch):
     checks.check(verdict.get("changed_pixels", 0) > 0,
                  f"the last frame draws differently from frame 0 ({verdict.get('changed_pixels')} pixels changed)")
     checks.check(verdict.get("ok") is True, "the page's own verdict is ok")
+    check_diverged_player(args, scratch, checks)
     checks.finish()
+
+
+def check_diverged_player(args, scratch, checks):
+    """A run that diverged says so on its page, with the time from its summary."""
+    out = os.path.join(scratch, "stiff-chain-euler")
+    scene = os.path.join(args.source, "experiments", "scenes", "stiff_chain.toml")
+    stepwise(args, ["simulate", scene, "--method", "euler", "--dt", "1e-3", "--until", "0.1",
+                    "--quiet", "--out", out])
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    checks.check(summary.get("status") == "diverged", "forward Euler diverges on the stiff chain")
+    text = checks.text_of(os.path.join(out, "player.html"), "the diverged run has its player.html")
+    checks.check('"status":"diverged"' in text.replace(" ", ""),
+                 "its page holds the run's status (simulate embeds status, message, t_end_reached)")
+    verdict = verdict_in(chromium_dom("file://" + os.path.join(out, "player.html") + "?selftest=1",
+                                      scratch), "selftest")
+    banner = verdict.get("status_banner", "")
+    expected = f"diverged at t = {summary.get('t_end_reached', float('nan')):.6g} s"
+    checks.check(expected in banner, f"the page says '{expected}' ({banner!r})")
+    checks.check(verdict.get("errors") == [], f"no script error ({verdict.get('errors')})")
 
 
 # Injected into a copy of index.html beside it: after every image has loaded
