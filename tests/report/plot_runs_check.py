@@ -49,6 +49,12 @@ class Checks:
             self.check(round(dpi[0]) == 200, f"{what}: its PNG is at 200 dpi ({dpi[0]:.0f})")
 
 
+def empty_folder(scratch):
+    empty = os.path.join(scratch, "empty")
+    os.makedirs(empty, exist_ok=True)
+    return empty
+
+
 def plot_runs(source, *arguments):
     return subprocess.run([PYTHON, os.path.join(source, "report", "plot_runs.py"), *arguments],
                           capture_output=True, text=True, timeout=300)
@@ -122,9 +128,22 @@ def main():
                          os.path.join(fixtures, "work-precision"))
         checks.figure_files(only, "a single figure is FILE_BASE itself")
 
+        # The same through `stepwise plot`, with its refusals: exit 2, nothing drawn
+        done = subprocess.run([args.stepwise, "plot", solved, "--out",
+                               os.path.join(scratch, "by stepwise")],
+                              capture_output=True, text=True, timeout=300)
+        checks.check(done.returncode == 0, f"stepwise plot exits 0 ({done.stderr})")
+        for kind in ("solution", "phase"):
+            checks.figure_files(os.path.join(scratch, f"by stepwise-{kind}"), "stepwise plot")
+        for folder in (os.path.join(scratch, "no such"), empty_folder(scratch)):
+            done = subprocess.run([args.stepwise, "plot", folder], capture_output=True, text=True,
+                                  timeout=300)
+            checks.check(done.returncode == 2 and folder in done.stderr,
+                         f"stepwise plot refuses {os.path.basename(folder)!r} with exit 2, naming "
+                         f"it ({done.returncode}: {done.stderr.strip()[:160]})")
+
         # Folders it cannot draw
-        empty = os.path.join(scratch, "empty")
-        os.makedirs(empty)
+        empty = empty_folder(scratch)
         for folder, says in ((os.path.join(scratch, "no such"), "no such folder"),
                              (empty, "looked for convergence (orders.csv"),
                              (fixtures, "hold runs: give those")):
