@@ -15,7 +15,7 @@ endif()
 
 option(STEPWISE_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(STEPWISE_TESTS "Build the test suite" ON)
-option(STEPWISE_FUZZ "Build the libFuzzer target for the scene reader (clang)" OFF)
+option(STEPWISE_FUZZ "Build the libFuzzer targets for the readers of user files (clang)" OFF)
 
 # Every dependency is a Debian 12 package found through its imported target.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -46,6 +46,21 @@ find_program(STEPWISE_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT STEPWISE_PYTHON)
   find_program(STEPWISE_PYTHON NAMES python3)
 endif()
+# The Python module (experiments/python/), for that same interpreter: on when
+# pybind11 (Debian's pybind11-dev) and Python's headers are there.
+set(Python3_EXECUTABLE ${STEPWISE_PYTHON})
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 CONFIG QUIET)
+if(pybind11_FOUND AND Python3_Development.Module_FOUND)
+  set(stepwise_python_default ON)
+else()
+  set(stepwise_python_default OFF)
+endif()
+option(STEPWISE_PYTHON_MODULE "Build the Python module (pybind11)" ${stepwise_python_default})
+if(STEPWISE_PYTHON_MODULE AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "STEPWISE_PYTHON_MODULE needs pybind11: apt-get install pybind11-dev")
+endif()
 
 # Warnings every target links.
 add_library(stepwise_warnings INTERFACE)
@@ -68,6 +83,9 @@ target_include_directories(stepwise_ode_system INTERFACE
 add_subdirectory(integrators)
 add_subdirectory(systems)
 add_subdirectory(experiments)
+if(STEPWISE_PYTHON_MODULE)
+  add_subdirectory(experiments/python)
+endif()
 
 # cmake --install: the public headers, the libraries and their CMake package
 # (find_package(stepwise 0.2) and stepwise::integrators, stepwise::systems,

@@ -8,8 +8,10 @@ packages=(
   libsundials-dev libgsl-dev libeigen3-dev
   catch2 libtomlplusplus-dev libcli11-dev libbenchmark-dev libspectra-dev nlohmann-json3-dev libgmp-dev libmuparser-dev
   python3-matplotlib
+  pybind11-dev python3-dev python3-numpy                 # the Python module (experiments/python)
+  python3-pytest python3-nbclient python3-nbformat python3-ipykernel   # its tests and notebooks
   chromium                      # the browser tests of the player and the report page
-  clang-14 libclang-rt-14-dev   # the scene-reader fuzzer (scripts/run-fuzz.sh)
+  clang-14 libclang-rt-14-dev   # the fuzzers of the file readers (scripts/run-fuzz.sh)
 )
 
 missing=()

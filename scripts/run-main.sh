@@ -6,3 +6,7 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh release
 ./build/release/experiments/stepwise report --out report/out "$@"
+if [[ -d build/release/python/stepwise ]]; then
+  echo "python: PYTHONPATH=$PWD/build/release/python /usr/bin/python3 -c 'import stepwise'" \
+       "(notebooks in examples/notebooks/)"
+fi

@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 
+#include "difference_jacobian.hpp"
 #include "nearest_name.hpp"
 #include "toml_file.hpp"
 
@@ -84,25 +85,13 @@ class OdeFileProblem final : public ReferenceProblem {
   }
 
   void evaluate_jacobian(double t, std::span<const double> y, std::span<double> J) const override {
-    const std::size_t n = dimension();
     if (!jacobian_.empty()) {
       std::fill(J.begin(), J.end(), 0.0);
       set_state(t, y);
       for (const auto& [entry, expression] : jacobian_) J[entry] = expression();
       return;
     }
-    // Forward differences: column j is (f(y + h_j e_j) - f(y)) / h_j
-    std::copy(y.begin(), y.end(), shifted_.begin());
-    derivative(t, y, f_at_y_);
-    for (std::size_t j = 0; j < n; ++j) {
-      const double h =
-          std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(std::abs(y[j]), 1.0);
-      shifted_[j] = y[j] + h;
-      derivative(t, shifted_, f_shifted_);
-      shifted_[j] = y[j];
-      const double step = (y[j] + h) - y[j];  // the step as represented
-      for (std::size_t i = 0; i < n; ++i) J[i * n + j] = (f_shifted_[i] - f_at_y_[i]) / step;
-    }
+    difference_(*this, t, y, J);
   }
 
   void check_parameters() const override {
@@ -136,7 +125,7 @@ class OdeFileProblem final : public ReferenceProblem {
   double* state_ = nullptr;
   std::vector<Expression> initial_, equations_, exact_, invariants_;
   std::vector<std::pair<std::size_t, Expression>> jacobian_;  // (i n + j, d f_i / d y_j)
-  mutable std::vector<double> shifted_, f_at_y_, f_shifted_;
+  mutable DifferenceJacobian difference_{0};
 };
 
 class OdeFileReader : TomlFileReader<OdeFileError> {
@@ -181,9 +170,7 @@ class OdeFileReader : TomlFileReader<OdeFileError> {
       problem->exact_ = per_variable(*exact, "exact", Scope::time_and_parameters, false);
     if (const toml::node* jacobian = root.get("jacobian")) read_jacobian(*jacobian);
     if (const toml::node* invariants = root.get("invariants")) read_invariants(*invariants);
-    problem->shifted_.resize(n);
-    problem->f_at_y_.resize(n);
-    problem->f_shifted_.resize(n);
+    problem->difference_ = DifferenceJacobian(n);
 
     check_at_start();
     if (problem->jacobian_.empty())

@@ -64,4 +64,13 @@ run("installed stepwise simulate" ${prefix}/bin/stepwise simulate
 if(NOT EXISTS ${WORK_DIR}/sim/player.html)
   message(FATAL_ERROR "the installed stepwise wrote no player.html:\n${output}")
 endif()
+# The installed Python module, imported from the prefix alone
+if(PYTHON_MODULE)
+  file(WRITE ${WORK_DIR}/import_check.py
+       "import stepwise\nprint(stepwise.__file__)\nprint(stepwise.solve('ode:gaussian', 'rk4', dt=0.01).status)\n")
+  run("installed import stepwise" ${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${PYTHON_SITE}
+      ${PYTHON} ${WORK_DIR}/import_check.py)
+  expect("${prefix}/${PYTHON_SITE}/stepwise/__init__.py" "installed import stepwise")
+  expect("ok" "installed import stepwise")
+endif()
 message(STATUS "the installed package builds and runs both examples")
