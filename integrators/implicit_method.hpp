@@ -11,6 +11,15 @@
 
 namespace stepwise {
 
+// The settings an ImplicitStage takes (its linear solver, preconditioner and
+// memory), and Newton's tolerances where it iterates.
+inline std::vector<std::string> implicit_stage_settings(bool newton) {
+  std::vector<std::string> settings{"linear_solver", "preconditioner", "linear_rtol",
+                                    "memory_limit"};
+  if (newton) settings.insert(settings.end(), {"newton_rtol", "newton_atol"});
+  return settings;
+}
+
 class ImplicitMethod : public FixedStepMethod {
  public:
   void add_statistics(SolveStatistics& statistics) const override {
@@ -44,8 +53,7 @@ class ImplicitMethod : public FixedStepMethod {
 
  private:
   static MethodInfo with_settings(MethodInfo info, bool newton) {
-    info.settings = {"linear_solver", "preconditioner", "linear_rtol", "memory_limit"};
-    if (newton) info.settings.insert(info.settings.end(), {"newton_rtol", "newton_atol"});
+    info.settings = implicit_stage_settings(newton);
     return info;
   }
 

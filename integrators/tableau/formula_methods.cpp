@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "../fixed_step_method.hpp"
+#include "../implicit_method.hpp"
 #include "exact_number.hpp"
 #include "multistep_theory.hpp"
 #include "order_conditions.hpp"
@@ -12,9 +13,6 @@
 
 namespace stepwise {
 namespace {
-
-const std::vector<std::string> newton_settings{"linear_solver", "preconditioner", "linear_rtol",
-                                               "memory_limit",  "newton_rtol",    "newton_atol"};
 
 MethodEntry runge_kutta_entry(MethodInfo info, const ButcherTable& table) {
   const RungeKuttaTheory theory = runge_kutta_theory(table);
@@ -64,7 +62,7 @@ MethodEntry multistep_entry(MethodInfo info, const MultistepFormula& formula,
   if (!formula.explicit_method()) {
     info.implicit = true;
     info.needs_jacobian = true;
-    info.settings = newton_settings;
+    info.settings = implicit_stage_settings(true);
   } else {
     info.evaluations_per_step = 1;
   }
