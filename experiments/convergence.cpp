@@ -1,5 +1,7 @@
 #include "convergence.hpp"
 
+#include "output/text_table.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -329,7 +331,7 @@ void write_convergence(const ConvergenceResult& result, const ConvergenceSetting
   if (result.reference_error > 0.0)
     provenance.parameters["reference"] =
         "CVODE BDF at rtol 1e-12; its error, estimated against dopri5 at 1e-12, is " +
-        std::to_string(result.reference_error) + "; errors below 10 times that are not fitted";
+        format_number(result.reference_error, 3) + "; errors below 10 times that are not fitted";
   provenance.parameters["until"] = std::to_string(result.T);
   std::string methods;
   for (const std::string& m : settings.methods) methods += (methods.empty() ? "" : ",") + m;

@@ -91,6 +91,9 @@ void add_convergence_command(CLI::App& app) {
                                        args->per_decade};
     OutputFolder folder(args->out);
     const ConvergenceResult result = run_convergence(c, settings);
+    if (!scene && result.reference_error > 0.0)
+      std::cout << "reference: a CVODE BDF solve at rtol 1e-12, checked by dopri5; reference error "
+                << format_number(result.reference_error, 3) << " (errors below 10x it not fitted)\n";
     write_convergence(result, settings, folder);
     folder.commit();
     print_orders(result);
