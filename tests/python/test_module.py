@@ -242,4 +242,14 @@ def test_plot_draws_the_figures_of_stepwise_plot_and_onto_an_axes(scenes):
     fig, ax = plt.subplots()
     sim = stepwise.simulate(os.path.join(scenes, "spring.toml"), dt=1e-3, until=0.2)
     assert stepwise.plot(sim, ax=ax) is ax and len(ax.get_lines()) == 1
+    # the experiments onto a lecturer's own Axes: one line per method
+    for result, methods in ((stepwise.convergence("dahlquist", ["euler", "rk4"]), 2),
+                            (stepwise.stability(["euler", "heun", "rk4"]), 3)):
+        fig, ax = plt.subplots()
+        assert stepwise.plot(result, ax=ax, title="mine") is ax
+        assert len([l for l in ax.get_lines() if not l.get_label().startswith("_")]) == methods
+        assert ax.get_title() == "mine"
+    fig, ax = plt.subplots()
+    stepwise.plot(stepwise.stability(["euler", "rk4"], problem="ode:two-rates"), ax=ax)
+    assert len(ax.patches) == 4  # theory and measured bars of two methods
     plt.close("all")

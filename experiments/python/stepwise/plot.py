@@ -63,11 +63,67 @@ def figures(result, title=None):
     return drawn
 
 
+def _by_method(table):
+    groups = {}
+    for row in table.rows:
+        groups.setdefault(row["method"], []).append(row)
+    return groups
+
+
+def _finite(x):
+    return isinstance(x, float) and x == x and abs(x) != float("inf")
+
+
+def _tables_onto(result, ax):
+    """The main panel of a table's figure onto ax: what the experiment is about."""
+    _, _, style = _report_modules()
+    tables = result.tables
+    if "convergence" in tables:
+        groups = _by_method(tables["convergence"])
+        for (method, rows), look in zip(groups.items(), style.looks(list(groups))):
+            points = [(r["dt"], r["global_error"]) for r in rows
+                      if _finite(r["global_error"]) and r["global_error"] > 0]
+            ax.loglog(*zip(*points), label=method, **look) if points else None
+        ax.set_xlabel("dt")
+        ax.set_ylabel("global error at T (max-norm)")
+    elif "work_precision" in tables:
+        groups = _by_method(tables["work_precision"])
+        for (method, rows), look in zip(groups.items(), style.looks(list(groups))):
+            points = [(r["rhs_evals"], r["error"]) for r in rows
+                      if _finite(r["error"]) and r["error"] > 0]
+            ax.loglog(*zip(*points), label=method, **look) if points else None
+        ax.set_xlabel("derivative evaluations")
+        ax.set_ylabel("global error at T (max-norm)")
+    elif "stability" in tables:
+        groups = _by_method(tables["stability"])
+        for (method, rows), look in zip(groups.items(), style.looks(list(groups))):
+            ax.semilogy([r["kdt"] for r in rows], [r["amplification"] for r in rows],
+                        label=method, **look)
+        ax.axhline(1.0, color="0.4", linewidth=1)
+        ax.set_xlabel("k dt")
+        ax.set_ylabel("growth per step")
+    elif "problem_thresholds" in tables or "step_limit" in tables:
+        rows = (tables.get("problem_thresholds") or tables["step_limit"]).rows
+        names = [r["method"] for r in rows]
+        theory = "theory_dt" if "problem_thresholds" in tables else "predicted_dt"
+        for offset, column, label in ((-0.2, theory, "theory" if theory == "theory_dt"
+                                       else "predicted"), (0.2, "measured_dt", "measured")):
+            values = [r[column] if _finite(r[column]) else 0.0 for r in rows]
+            ax.bar([i + offset for i in range(len(rows))], values, width=0.4, label=label)
+        ax.set_xticks(range(len(names)), names)
+        ax.set_yscale("log")
+        ax.set_ylabel("largest stable dt (0 or none not drawn)")
+    else:
+        raise TypeError(f"plot(..., ax=) does not know the tables {sorted(tables)}")
+
+
 def plot(result, ax=None, title=None):
     """Draw a result.  Without ax: the figures of `stepwise plot`, returned as a
-    list of matplotlib Figures.  With ax (a solve or a simulation): its lines
-    onto that Axes (each component against t; the total energy against t), in
-    the report's style for the method, and the Axes returned."""
+    list of matplotlib Figures to restyle.  With ax: its main panel onto that
+    Axes (each component against t for a solve; the total energy's drift for a
+    simulation; error against dt, error against derivative evaluations, growth
+    per step or the stable steps for the experiments), in the report's
+    colours and markers for each method, and the Axes returned."""
     if ax is None:
         if isinstance(result, Simulation):
             import matplotlib.pyplot as plt
@@ -75,7 +131,6 @@ def plot(result, ax=None, title=None):
         else:
             return figures(result, title)
     _, _, style = _report_modules()
-    look = style.looks([result.method])[0]
     if isinstance(result, Run):
         names = getattr(result, "components", [f"y{i}" for i in range(result.y.shape[1])])
         for i, name in enumerate(names):
@@ -83,12 +138,16 @@ def plot(result, ax=None, title=None):
         ax.set_xlabel("t")
         ax.set_ylabel("component value")
     elif isinstance(result, Simulation):
+        look = style.looks([result.method])[0]
         ax.plot(result.t, result.energy["total"] - result.energy["total"][0], label=result.method,
                 color=look["color"], linestyle=look["linestyle"])
         ax.set_xlabel("time t (s)")
         ax.set_ylabel("E(t) - E(0)  (J)")
+    elif isinstance(result, Tables):
+        _tables_onto(result, ax)
     else:
-        raise TypeError("plot(..., ax=) draws a solve or a simulation; tables come as figures")
+        raise TypeError("stepwise.plot draws a result of stepwise.solve, simulate, convergence, "
+                        "work_precision, stability or step_limit")
     if title:
         ax.set_title(title)
     ax.legend()
