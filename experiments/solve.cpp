@@ -50,8 +50,13 @@ SolveOutcome run_solve(const ReferenceProblem& problem, const MethodRequest& req
   if (outcome.result.status == SolveStatus::ok) track(outcome.T, outcome.y);
 
   outcome.reference = known_reference(problem, outcome.T);
-  if (!outcome.reference && outcome.result.status == SolveStatus::ok)
-    outcome.reference = solved_reference(problem, y0, outcome.T);
+  if (!outcome.reference && outcome.result.status == SolveStatus::ok) {
+    try {
+      outcome.reference = solved_reference(problem, y0, outcome.T);
+    } catch (const std::runtime_error& e) {  // the solution the method found has none to meet
+      outcome.warnings.push_back(std::string("no reference: ") + e.what());
+    }
+  }
   outcome.significant_digits = std::numeric_limits<double>::quiet_NaN();
   outcome.digits_components = problem.digits_components();
   if (outcome.reference) {

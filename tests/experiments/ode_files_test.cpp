@@ -12,6 +12,7 @@
 #include "experiments/problem_stability.hpp"
 #include "experiments/request.hpp"
 #include "experiments/solve.hpp"
+#include "systems/ode_file.hpp"
 
 using namespace stepwise;
 namespace fs = std::filesystem;
@@ -180,6 +181,21 @@ TEST_CASE("solve writes its trajectory at exactly the frame times, and the invar
   // every 100th of 10000 steps, and the first: 101 rows
   CHECK(csv_rows(folder / "trajectory.csv").size() == 101);
   fs::remove_all(folder);
+}
+
+TEST_CASE("a solve whose reference solve fails is still a result, with a warning",
+          "[experiments][ode-file][solve]") {
+  // y' = y^2 from 1 blows up at t = 1; forward Euler at dt 0.5 steps over it, CVODE cannot
+  std::vector<std::string> notes;
+  const auto blow_up = read_ode_text(
+      "name = \"blow-up\"\nvariables = [\"y\"]\nuntil = 2\n[initial]\ny = 1\n[equations]\n"
+      "y = \"y^2\"\n[jacobian]\n\"dy/dy\" = \"2*y\"\n",
+      "blow-up.toml", notes);
+  const SolveOutcome outcome = run_solve(*blow_up, {"euler", 0.5, {}, {}, {}, 1000});
+  CHECK(outcome.result.status == SolveStatus::ok);
+  CHECK_FALSE(outcome.reference);
+  REQUIRE(outcome.warnings.size() == 1);
+  CHECK_THAT(outcome.warnings[0], Contains("no reference: the reference solve (cvode:bdf) failed"));
 }
 
 TEST_CASE("frame times are k dt from k, end at T, and are bounded", "[unit][ode-file]") {
