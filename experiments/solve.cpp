@@ -46,7 +46,7 @@ SolveOutcome run_solve(const ReferenceProblem& problem, const MethodRequest& req
     };
   outcome.result =
       run.method->make()->integrate(problem, 0.0, outcome.T, outcome.y, run.options, observe);
-  // The counts of the solve alone, before any reference solve
+  // The final state too, which output times ending before T do not show
   if (outcome.result.status == SolveStatus::ok) track(outcome.T, outcome.y);
 
   outcome.reference = known_reference(problem, outcome.T);

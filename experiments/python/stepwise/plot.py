@@ -74,24 +74,25 @@ def _finite(x):
     return isinstance(x, float) and x == x and abs(x) != float("inf")
 
 
+def _error_lines(ax, style, table, x, error):
+    """One log-log line of error against x per method, finite positive errors only."""
+    groups = _by_method(table)
+    for (method, rows), look in zip(groups.items(), style.looks(list(groups))):
+        points = [(r[x], r[error]) for r in rows if _finite(r[error]) and r[error] > 0]
+        if points:
+            ax.loglog(*zip(*points), label=method, **look)
+
+
 def _tables_onto(result, ax):
     """The main panel of a table's figure onto ax: what the experiment is about."""
     _, _, style = _report_modules()
     tables = result.tables
     if "convergence" in tables:
-        groups = _by_method(tables["convergence"])
-        for (method, rows), look in zip(groups.items(), style.looks(list(groups))):
-            points = [(r["dt"], r["global_error"]) for r in rows
-                      if _finite(r["global_error"]) and r["global_error"] > 0]
-            ax.loglog(*zip(*points), label=method, **look) if points else None
+        _error_lines(ax, style, tables["convergence"], "dt", "global_error")
         ax.set_xlabel("dt")
         ax.set_ylabel("global error at T (max-norm)")
     elif "work_precision" in tables:
-        groups = _by_method(tables["work_precision"])
-        for (method, rows), look in zip(groups.items(), style.looks(list(groups))):
-            points = [(r["rhs_evals"], r["error"]) for r in rows
-                      if _finite(r["error"]) and r["error"] > 0]
-            ax.loglog(*zip(*points), label=method, **look) if points else None
+        _error_lines(ax, style, tables["work_precision"], "rhs_evals", "error")
         ax.set_xlabel("derivative evaluations")
         ax.set_ylabel("global error at T (max-norm)")
     elif "stability" in tables:
