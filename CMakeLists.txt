@@ -17,49 +17,56 @@ option(STEPWISE_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(STEPWISE_TESTS "Build the test suite" ON)
 option(STEPWISE_FUZZ "Build the libFuzzer targets for the readers of user files (clang)" OFF)
 
-# Every dependency is a Debian 12 package found through its imported target.
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(SUNDIALS 6.4 REQUIRED)
-find_package(GSL 2.7 REQUIRED)
-find_package(tomlplusplus 3.3 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(Spectra 1.0 REQUIRED)  # header-only, used inside experiments/ only
-find_package(nlohmann_json 3.11 REQUIRED)  # header-only, likewise
-find_package(muparser 2.3 REQUIRED)  # the expressions of ODE files (libmuparser-dev)
-# GMP's C++ interface (Debian's libgmp-dev), the exact rationals of the method
-# theory; it has no CMake package, so it is checked here and linked by name
-find_path(STEPWISE_GMPXX_HEADER gmpxx.h)
-find_library(STEPWISE_GMPXX gmpxx)
-find_library(STEPWISE_GMP gmp)
-if(NOT STEPWISE_GMPXX_HEADER OR NOT STEPWISE_GMPXX OR NOT STEPWISE_GMP)
-  message(FATAL_ERROR "GMP with its C++ interface is missing: apt-get install libgmp-dev")
-endif()
-if(STEPWISE_TESTS)
-  find_package(Catch2 2.13 REQUIRED)
-endif()
-if(STEPWISE_BENCHMARKS)
-  find_package(benchmark REQUIRED)
-endif()
-
-# The interpreter that renders figures: Debian's, which has matplotlib.
-find_program(STEPWISE_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(NOT STEPWISE_PYTHON)
-  find_program(STEPWISE_PYTHON NAMES python3)
-endif()
-# The Python module (experiments/python/), for that same interpreter: on when
-# pybind11 (Debian's pybind11-dev) and Python's headers are there.
-set(Python3_EXECUTABLE ${STEPWISE_PYTHON})
-find_package(Python3 COMPONENTS Interpreter Development.Module)
-set(PYBIND11_FINDPYTHON ON)
-find_package(pybind11 2.10 CONFIG QUIET)
-if(pybind11_FOUND AND Python3_Development.Module_FOUND)
-  set(stepwise_python_default ON)
+if(EMSCRIPTEN)
+  # The lab's WebAssembly build (experiments/lab/, started by the native
+  # build or the wasm preset): our own methods and the particle scenes only,
+  # with Debian's header-only Eigen and toml++.
+  include(experiments/lab/wasm_dependencies.cmake)
 else()
-  set(stepwise_python_default OFF)
-endif()
-option(STEPWISE_PYTHON_MODULE "Build the Python module (pybind11)" ${stepwise_python_default})
-if(STEPWISE_PYTHON_MODULE AND NOT pybind11_FOUND)
-  message(FATAL_ERROR "STEPWISE_PYTHON_MODULE needs pybind11: apt-get install pybind11-dev")
+  # Every dependency is a Debian 12 package found through its imported target.
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  find_package(SUNDIALS 6.4 REQUIRED)
+  find_package(GSL 2.7 REQUIRED)
+  find_package(tomlplusplus 3.3 REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(Spectra 1.0 REQUIRED)  # header-only, used inside experiments/ only
+  find_package(nlohmann_json 3.11 REQUIRED)  # header-only, likewise
+  find_package(muparser 2.3 REQUIRED)  # the expressions of ODE files (libmuparser-dev)
+  # GMP's C++ interface (Debian's libgmp-dev), the exact rationals of the method
+  # theory; it has no CMake package, so it is checked here and linked by name
+  find_path(STEPWISE_GMPXX_HEADER gmpxx.h)
+  find_library(STEPWISE_GMPXX gmpxx)
+  find_library(STEPWISE_GMP gmp)
+  if(NOT STEPWISE_GMPXX_HEADER OR NOT STEPWISE_GMPXX OR NOT STEPWISE_GMP)
+    message(FATAL_ERROR "GMP with its C++ interface is missing: apt-get install libgmp-dev")
+  endif()
+  if(STEPWISE_TESTS)
+    find_package(Catch2 2.13 REQUIRED)
+  endif()
+  if(STEPWISE_BENCHMARKS)
+    find_package(benchmark REQUIRED)
+  endif()
+
+  # The interpreter that renders figures: Debian's, which has matplotlib.
+  find_program(STEPWISE_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(NOT STEPWISE_PYTHON)
+    find_program(STEPWISE_PYTHON NAMES python3)
+  endif()
+  # The Python module (experiments/python/), for that same interpreter: on when
+  # pybind11 (Debian's pybind11-dev) and Python's headers are there.
+  set(Python3_EXECUTABLE ${STEPWISE_PYTHON})
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG QUIET)
+  if(pybind11_FOUND AND Python3_Development.Module_FOUND)
+    set(stepwise_python_default ON)
+  else()
+    set(stepwise_python_default OFF)
+  endif()
+  option(STEPWISE_PYTHON_MODULE "Build the Python module (pybind11)" ${stepwise_python_default})
+  if(STEPWISE_PYTHON_MODULE AND NOT pybind11_FOUND)
+    message(FATAL_ERROR "STEPWISE_PYTHON_MODULE needs pybind11: apt-get install pybind11-dev")
+  endif()
 endif()
 
 # Warnings every target links.
@@ -82,7 +89,12 @@ target_include_directories(stepwise_ode_system INTERFACE
 
 add_subdirectory(integrators)
 add_subdirectory(systems)
+if(EMSCRIPTEN)
+  add_subdirectory(experiments/lab)
+  return()
+endif()
 add_subdirectory(experiments)
+add_subdirectory(experiments/lab)
 if(STEPWISE_PYTHON_MODULE)
   add_subdirectory(experiments/python)
 endif()
@@ -110,15 +122,17 @@ endforeach()
 install(FILES experiments/testing.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stepwise)
 
 set_target_properties(stepwise_own_methods PROPERTIES EXPORT_NAME own_methods)
+set_target_properties(stepwise_tableau PROPERTIES EXPORT_NAME tableau)
 set_target_properties(stepwise_reference PROPERTIES EXPORT_NAME reference)
 set_target_properties(stepwise_integrators PROPERTIES EXPORT_NAME integrators)
 set_target_properties(stepwise_ode_system PROPERTIES EXPORT_NAME ode_system)
+set_target_properties(stepwise_system_support PROPERTIES EXPORT_NAME system_support)
 set_target_properties(stepwise_systems PROPERTIES EXPORT_NAME systems)
 set_target_properties(stepwise_particles PROPERTIES EXPORT_NAME particles)
 set_target_properties(stepwise_experiments PROPERTIES EXPORT_NAME experiments)
 set_target_properties(stepwise_cli PROPERTIES EXPORT_NAME cli)
-install(TARGETS stepwise_ode_system stepwise_own_methods stepwise_reference stepwise_integrators
-                stepwise_systems stepwise_particles stepwise_experiments stepwise_cli
+install(TARGETS stepwise_ode_system stepwise_own_methods stepwise_tableau stepwise_reference stepwise_integrators
+                stepwise_system_support stepwise_systems stepwise_particles stepwise_experiments stepwise_cli
         EXPORT stepwiseTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS stepwise RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT stepwiseTargets NAMESPACE stepwise::

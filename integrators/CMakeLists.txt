@@ -20,6 +20,22 @@ add_library(stepwise_own_methods
   implicit_midpoint.cpp
   trapezoidal.cpp
   linearized_backward_euler.cpp
+  own_methods.cpp
+)
+add_library(stepwise::own_methods ALIAS stepwise_own_methods)
+target_link_libraries(stepwise_own_methods
+  PUBLIC stepwise::ode_system
+  PRIVATE $<BUILD_INTERFACE:stepwise::warnings> Eigen3::Eigen)
+
+# The lab's WebAssembly build (experiments/lab/) takes our own methods only:
+# no exact rationals (GMP), no SUNDIALS, no GSL.
+if(EMSCRIPTEN)
+  return()
+endif()
+
+# Methods given by their coefficients (Butcher tables, multistep formulas)
+# and their theory in exact rationals (GMP).
+add_library(stepwise_tableau
   tableau/method_formula.cpp
   tableau/order_conditions.cpp
   tableau/stability_polynomial.cpp
@@ -29,9 +45,9 @@ add_library(stepwise_own_methods
   tableau/formula_methods.cpp
   tableau/builtin_formulas.cpp
 )
-add_library(stepwise::own_methods ALIAS stepwise_own_methods)
-target_link_libraries(stepwise_own_methods
-  PUBLIC stepwise::ode_system
+add_library(stepwise::tableau ALIAS stepwise_tableau)
+target_link_libraries(stepwise_tableau
+  PUBLIC stepwise::own_methods
   PRIVATE $<BUILD_INTERFACE:stepwise::warnings> Eigen3::Eigen gmpxx gmp)
 
 # SUNDIALS and GSL behind the same interface.
@@ -42,5 +58,5 @@ add_subdirectory(reference)
 add_library(stepwise_integrators registry.cpp)
 add_library(stepwise::integrators ALIAS stepwise_integrators)
 target_link_libraries(stepwise_integrators
-  PUBLIC stepwise::own_methods stepwise::reference
+  PUBLIC stepwise::own_methods stepwise::tableau stepwise::reference
   PRIVATE $<BUILD_INTERFACE:stepwise::warnings>)

@@ -12,14 +12,18 @@ SolveResult FixedStepMethod::integrate(const OdeSystem& system, double t0, doubl
                                        std::span<double> y, const SolveOptions& options,
                                        const Observer& observe) {
   check_request(info_, system, t0, t_end, options);
-  prepare(system, options);
+  // A continued run keeps what this instance carried from its earlier pieces
+  // (Verlet's last acceleration, Newton's last Jacobian): the same instance ran them
+  if (!options.continues || options.continues->steps_before == 0) prepare(system, options);
   // Only implicit methods fail a step (Newton); they keep the state to retry from
   saved_.assign(info_.implicit ? max_split_depth + 1 : 0, std::vector<double>(y.size()));
   const SolveMeter meter(system);
   const DivergenceGuard guard(y, options);
   OutputCursor cursor(options, t0, t_end, observe);
   const double h = *options.dt;
-  StepGrid grid(t0, t_end, h);
+  StepGrid grid(t0, t_end, h, options.continues ? options.continues->t_start : t0);
+  // Steps are numbered in messages from the start of the run this one continues
+  const std::uint64_t before = options.continues ? options.continues->steps_before : 0;
 
   SolveResult result;
   double t = t0;
@@ -40,7 +44,7 @@ SolveResult FixedStepMethod::integrate(const OdeSystem& system, double t0, doubl
       if (!saved_.empty()) std::copy(saved_[0].begin(), saved_[0].end(), y.begin());
       result.status = SolveStatus::failed;
       result.message =
-          "step " + std::to_string(n + 1) + " from t = " + std::to_string(t) + " failed" +
+          "step " + std::to_string(before + n + 1) + " from t = " + std::to_string(t) + " failed" +
           (saved_.empty() ? std::string()
                           : " even in " + std::to_string(1 << max_split_depth) + " sub-steps") +
           ": " + failure.what();
@@ -52,7 +56,7 @@ SolveResult FixedStepMethod::integrate(const OdeSystem& system, double t0, doubl
 
     if (guard.diverged(y)) {
       result.status = SolveStatus::diverged;
-      result.message = divergence_message(t, n, guard.bound());
+      result.message = divergence_message(t, before + n, guard.bound());
       break;  // the observer has seen every finite state; this one is not shown
     }
     cursor.stepped(n, t, y);

@@ -84,6 +84,24 @@ struct SolveOptions {
   double largest_magnitude = std::numeric_limits<double>::infinity();
   // Method-specific settings by name ("linear_solver" = "klu", "max_order" = "3").
   std::map<std::string, std::string> settings;
+  // A fixed-step run that continues an earlier one from where it stopped (the
+  // lab's live runs take a few steps per animation frame): the earlier run's
+  // start and initial state.  Its steps stay on that run's grid
+  // t_k = t_start + k h (t0 must be a grid point), its divergence bound is
+  // that run's, and its messages count steps from there, so a run taken in
+  // pieces computes what one run does, bit for bit.  The same method
+  // instance must have run the earlier pieces: what it carries from step to
+  // step (Verlet's last acceleration) is kept, not prepared afresh, once
+  // steps_before > 0 (and the Newton and linear-solver counts of its
+  // statistics then add up over the pieces).  For one-step methods (a
+  // multistep formula would restart its history); check_request refuses it
+  // for an adaptive run.
+  struct Continued {
+    double t_start = 0.0;
+    double y0_magnitude = 0.0;  // max_i |y0_i| of the earlier run's initial state
+    std::uint64_t steps_before = 0;
+  };
+  std::optional<Continued> continues;
 };
 
 struct SolveStatistics {

@@ -7,9 +7,12 @@ namespace stepwise {
 
 OutputCursor::OutputCursor(const SolveOptions& options, double t0, double t_end,
                            const Observer& observe)
-    : observe_(observe), times_(options.output_times),
+    : observe_(observe),
+      times_(options.output_times),
       next_(std::lower_bound(options.output_times.begin(), options.output_times.end(), t0)),
-      every_(options.output_every == 0 ? 1 : options.output_every), t0_(t0), t_end_(t_end) {}
+      every_(options.output_every == 0 ? 1 : options.output_every),
+      t0_(t0),
+      t_end_(t_end) {}
 
 void OutputCursor::start(std::span<const double> y0) {
   if (times_.empty()) {
@@ -29,12 +32,14 @@ void OutputCursor::stepped(std::uint64_t n, double t, std::span<const double> y)
   }
 }
 
-StepGrid::StepGrid(double t0, double t_end, double h) : t0_(t0), t_end_(t_end), h_(h) {
-  const double r = (t_end - t0) / h;
+StepGrid::StepGrid(double t0, double t_end, double h, double t_start)
+    : t0_(t_start), t_end_(t_end), h_(h) {
+  const double r = (t_end - t_start) / h;
   const double nearest = std::round(r);
   N_ = nearest >= 1.0 && std::abs(r - nearest) <= 1e-12 * nearest
            ? static_cast<std::uint64_t>(nearest)
            : static_cast<std::uint64_t>(std::ceil(r));
+  k_ = static_cast<std::uint64_t>(std::round((t0 - t_start) / h));
 }
 
 double StepGrid::next_end(double target) {

@@ -46,10 +46,13 @@ class OutputCursor {
 // 60000 steps, not a 60001st of 1e-13), else one more than its whole part,
 // the last step then shorter.  Times are computed from k, never summed, so
 // frames sit at exactly t0 + k h.  An output time between grid points ends a
-// shorter step, and the grid goes on after it.
+// shorter step, and the grid goes on after it.  A grid may start before t0,
+// at t_start (a continued run, SolveOptions::continues): t0 is then its
+// point k = round((t0 - t_start)/h) and the steps go on from there.
 class StepGrid {
  public:
-  StepGrid(double t0, double t_end, double h);
+  StepGrid(double t0, double t_end, double h) : StepGrid(t0, t_end, h, t0) {}
+  StepGrid(double t0, double t_end, double h, double t_start);
   // Where the next step ends: the next grid point, or `target` if it comes
   // first; a target within 1e-9 h of a grid point is taken for that point.
   double next_end(double target);

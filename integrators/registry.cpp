@@ -10,19 +10,8 @@ namespace stepwise {
 namespace {
 
 std::deque<MethodEntry> build_registry() {
-  std::deque<MethodEntry> entries = {
-      method_entry(make_euler),
-      method_entry(make_symplectic_euler),
-      method_entry(make_midpoint),
-      method_entry(make_heun),
-      method_entry(make_rk4),
-      method_entry(make_verlet),
-      method_entry(make_dopri5),
-      method_entry(make_backward_euler),
-      method_entry(make_implicit_midpoint),
-      method_entry(make_trapezoidal),
-      method_entry(make_linearized_backward_euler),
-  };
+  std::deque<MethodEntry> entries;
+  for (MethodEntry& entry : own_method_entries()) entries.push_back(std::move(entry));
   for (MethodEntry& entry : reference_methods()) entries.push_back(std::move(entry));
   for (MethodEntry& entry : entries)
     if (!entry.info.formula) entry.info.formula = builtin_formula(entry.info.name);

@@ -21,7 +21,10 @@ const char* to_string(SolveStatus status) {
 
 DivergenceGuard::DivergenceGuard(std::span<const double> y0, const SolveOptions& options) {
   double scale = 1.0;
-  for (double v : y0) scale = std::max(scale, std::abs(v));
+  if (options.continues)
+    scale = std::max(scale, options.continues->y0_magnitude);
+  else
+    for (double v : y0) scale = std::max(scale, std::abs(v));
   bound_ = std::min(options.divergence_factor * scale, options.largest_magnitude);
 }
 
@@ -130,6 +133,13 @@ StepControl check_request(const MethodInfo& method, const OdeSystem& system, dou
   if (method.needs_second_order && system.second_order_size() == 0)
     throw MissingCapability(who + " needs a second-order system y = [x; v] with x' = v, and " +
                             system.name() + " is not of that form");
+  if (options.continues) {
+    if (mode != StepControl::fixed)
+      throw UsageError(who + ": only a fixed-step run can continue an earlier one");
+    const double k = (t0 - options.continues->t_start) / *options.dt;
+    if (!(k >= 0.0) || std::abs(k - std::round(k)) > 1e-9 * std::max(1.0, k))
+      throw UsageError(who + ": a continued run must start on the earlier run's grid");
+  }
   const std::vector<double>& times = options.output_times;
   for (std::size_t i = 0; i < times.size(); ++i) {
     if (!(times[i] >= t0 && times[i] <= t_end))

@@ -1,8 +1,20 @@
+# What every reader of users' files shares: the guard in front of toml++ and
+# the nearest known name for a misspelt one.
+add_library(stepwise_system_support nearest_name.cpp toml_guard.cpp)
+add_library(stepwise::system_support ALIAS stepwise_system_support)
+target_link_libraries(stepwise_system_support
+  PUBLIC stepwise::ode_system PRIVATE $<BUILD_INTERFACE:stepwise::warnings>)
+
+# The lab's WebAssembly build (experiments/lab/) takes the particle scenes
+# only: no muparser, so no ODE files.
+if(EMSCRIPTEN)
+  add_subdirectory(particles)
+  return()
+endif()
+
 # Reference problems with exact solutions, and users' ODE files; they see only
 # the ODE-system interface.
 add_library(stepwise_systems
-  nearest_name.cpp
-  toml_guard.cpp
   ode_file.cpp
   reference_problem.cpp
   dahlquist.cpp
@@ -20,7 +32,7 @@ add_library(stepwise_systems
 )
 add_library(stepwise::systems ALIAS stepwise_systems)
 target_link_libraries(stepwise_systems
-  PUBLIC stepwise::ode_system
+  PUBLIC stepwise::ode_system stepwise::system_support
   PRIVATE $<BUILD_INTERFACE:stepwise::warnings> tomlplusplus::tomlplusplus muparser::muparser)
 
 add_subdirectory(particles)

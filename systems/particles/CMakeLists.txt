@@ -11,4 +11,4 @@ add_library(stepwise_particles
 add_library(stepwise::particles ALIAS stepwise_particles)
 target_link_libraries(stepwise_particles
   PUBLIC stepwise::ode_system Eigen3::Eigen
-  PRIVATE stepwise::systems tomlplusplus::tomlplusplus $<BUILD_INTERFACE:stepwise::warnings>)
+  PRIVATE stepwise::system_support tomlplusplus::tomlplusplus $<BUILD_INTERFACE:stepwise::warnings>)
