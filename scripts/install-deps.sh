@@ -10,7 +10,8 @@ packages=(
   python3-matplotlib
   pybind11-dev python3-dev python3-numpy                 # the Python module (experiments/python)
   python3-pytest python3-nbclient python3-nbformat python3-ipykernel   # its tests and notebooks
-  chromium                      # the browser tests of the player and the report page
+  chromium                      # the browser tests of the player, the report page and the lab
+  emscripten                    # the lab: our C++ compiled to WebAssembly (experiments/lab)
   clang-14 libclang-rt-14-dev   # the fuzzers of the file readers (scripts/run-fuzz.sh)
 )
 

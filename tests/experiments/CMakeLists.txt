@@ -12,7 +12,8 @@ stepwise_add_test_program(test_experiments
     registered_method_test.cpp
     method_files_test.cpp
     ode_files_test.cpp
-  LIBRARIES stepwise::experiments)
+    lab_session_test.cpp
+  LIBRARIES stepwise::experiments stepwise_lab_session)
 
 # The `stepwise` program itself, run as a child process: bad input, interrupts.
 stepwise_add_test_program(test_cli

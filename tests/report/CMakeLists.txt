@@ -12,6 +12,11 @@ if(STEPWISE_PYTHON)
     "player.html of the cloth loads in headless Chromium, draws, and its slider moves the frame"
     "index.html of stepwise report --quick shows every figure in headless Chromium"
     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS browser)
+  add_test(NAME "lab.html runs the scenes live from file:// and computes what stepwise simulate does"
+           COMMAND ${STEPWISE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/lab_check.py --lab ${STEPWISE_LAB_PAGE}
+                   --stepwise $<TARGET_FILE:stepwise> --source ${PROJECT_SOURCE_DIR})
+  set_tests_properties("lab.html runs the scenes live from file:// and computes what stepwise simulate does"
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS browser)
   add_test(NAME "every report figure has labelled axes and exists as PDF, SVG and PNG"
            COMMAND ${STEPWISE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/figures_check.py
                    --stepwise $<TARGET_FILE:stepwise> --source ${PROJECT_SOURCE_DIR})
