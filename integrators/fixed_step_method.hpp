@@ -42,7 +42,11 @@ class FixedStepMethod : public Integrator {
   virtual void add_statistics(SolveStatistics& /*statistics*/) const {}
 
  protected:
-  explicit FixedStepMethod(MethodInfo info) : info_(std::move(info)) {}
+  // resumable: a run can continue an earlier one (SolveOptions::continues);
+  // a multistep formula, whose start-up run and history do not, says false
+  explicit FixedStepMethod(MethodInfo info, bool resumable = true) : info_(std::move(info)) {
+    info_.resumable = resumable;
+  }
 
  private:
   // One step of size h from t, split in halves where it fails

@@ -53,6 +53,10 @@ struct MethodInfo {
   // Its coefficients, for a method given by a Butcher table or a multistep
   // formula (the theory of `stepwise describe`); empty otherwise.
   std::shared_ptr<const MethodFormula> formula;
+  // Can a run continue an earlier one (SolveOptions::continues)?  The
+  // one-step methods of the fixed-step driver can; check_request refuses it
+  // for every other.
+  bool resumable = false;
 
   bool takes_setting(const std::string& name) const {
     return std::find(settings.begin(), settings.end(), name) != settings.end();
@@ -93,9 +97,9 @@ struct SolveOptions {
   // instance must have run the earlier pieces: what it carries from step to
   // step (Verlet's last acceleration) is kept, not prepared afresh, once
   // steps_before > 0 (and the Newton and linear-solver counts of its
-  // statistics then add up over the pieces).  For one-step methods (a
-  // multistep formula would restart its history); check_request refuses it
-  // for an adaptive run.
+  // statistics then add up over the pieces).  For the one-step methods of
+  // the fixed-step driver (MethodInfo::resumable); check_request refuses it
+  // for any other method and for an adaptive run.
   struct Continued {
     double t_start = 0.0;
     double y0_magnitude = 0.0;  // max_i |y0_i| of the earlier run's initial state

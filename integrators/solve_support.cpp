@@ -134,6 +134,10 @@ StepControl check_request(const MethodInfo& method, const OdeSystem& system, dou
     throw MissingCapability(who + " needs a second-order system y = [x; v] with x' = v, and " +
                             system.name() + " is not of that form");
   if (options.continues) {
+    if (!method.resumable)
+      throw UsageError(who +
+                       " cannot continue an earlier run (only the one-step methods of the "
+                       "fixed-step driver can)");
     if (mode != StepControl::fixed)
       throw UsageError(who + ": only a fixed-step run can continue an earlier one");
     const double k = (t0 - options.continues->t_start) / *options.dt;

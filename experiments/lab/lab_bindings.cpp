@@ -35,7 +35,8 @@ val float64_array(const Numbers& numbers) {
   return array;
 }
 
-// The page's handle on one scene and its runs
+// The page's handle on one scene and its runs.  Before a scene has loaded,
+// or for a lane that is not there, the getters give empty values.
 class Lab {
  public:
   // "" or the error; error_line()/error_column() locate a scene error (0 if none)
@@ -57,24 +58,28 @@ class Lab {
   bool loaded() const { return session_ != nullptr; }
 
   std::string warnings() const {
+    if (!session_) return "";
     std::string all;
     for (const std::string& w : session_->warnings()) all += w + "\n";
     return all;
   }
-  double scene_dt() const { return session_->scene_dt(); }
-  int dimension() const { return session_->scene().dimension; }
-  std::size_t particles() const { return session_->scene().particles.size(); }
+  double scene_dt() const { return session_ ? session_->scene_dt() : 1e-3; }
+  int dimension() const { return session_ ? session_->scene().dimension : 2; }
+  std::size_t particles() const { return session_ ? session_->scene().particles.size() : 0; }
   val radii() const {
+    if (!session_) return float64_array(std::vector<double>{});
     std::vector<double> r;
     for (const auto& p : session_->scene().particles) r.push_back(p.radius);
     return float64_array(r);
   }
   val pinned() const {
+    if (!session_) return float64_array(std::vector<double>{});
     std::vector<double> pinned;
     for (const auto& p : session_->scene().particles) pinned.push_back(p.pinned ? 1 : 0);
     return float64_array(pinned);
   }
   val springs() const {  // a, b, a, b, ...
+    if (!session_) return float64_array(std::vector<double>{});
     std::vector<double> ab;
     for (const auto& s : session_->scene().springs) {
       ab.push_back(double(s.a));
@@ -83,6 +88,7 @@ class Lab {
     return float64_array(ab);
   }
   val walls() const {  // point (3), normal (3) per wall
+    if (!session_) return float64_array(std::vector<double>{});
     std::vector<double> all;
     for (std::size_t i = 0; i < session_->scene().walls.size(); ++i) {
       const auto& wall = session_->scene().walls[i];
@@ -92,6 +98,7 @@ class Lab {
     return float64_array(all);
   }
   std::string effects() const {
+    if (!session_) return "";
     std::string list;
     for (const std::string& e : session_->system().effects()) list += (list.empty() ? "" : ",") + e;
     return list;
@@ -99,6 +106,7 @@ class Lab {
 
   // "" or the error
   std::string start(const std::string& methods, double dt) {
+    if (!session_) return "no scene is loaded";
     try {
       session_->start(split(methods), dt);
       return "";
@@ -106,24 +114,27 @@ class Lab {
       return e.what();
     }
   }
-  void advance(double steps) { session_->advance(static_cast<std::uint64_t>(steps)); }
-  double dt() const { return session_->dt(); }
-  std::size_t lanes() const { return session_->lane_count(); }
-  std::string method(std::size_t i) const { return session_->lane(i).method; }
-  double t(std::size_t i) const { return session_->lane(i).t; }
-  double steps(std::size_t i) const { return double(session_->lane(i).steps); }
-  double rhs_evals(std::size_t i) const { return double(session_->lane(i).rhs_evals); }
-  std::string status(std::size_t i) const { return to_string(session_->lane(i).status); }
-  std::string message(std::size_t i) const { return session_->lane(i).message; }
-  double t_ended(std::size_t i) const { return session_->lane(i).t_ended; }
+  void advance(double steps) {
+    if (session_ && steps >= 1) session_->advance(static_cast<std::uint64_t>(steps));
+  }
+  double dt() const { return session_ ? session_->dt() : 0.0; }
+  std::size_t lanes() const { return session_ ? session_->lane_count() : 0; }
+  std::string method(std::size_t i) const { return lane(i).method; }
+  double t(std::size_t i) const { return lane(i).t; }
+  double steps(std::size_t i) const { return double(lane(i).steps); }
+  double rhs_evals(std::size_t i) const { return double(lane(i).rhs_evals); }
+  std::string status(std::size_t i) const { return to_string(lane(i).status); }
+  std::string message(std::size_t i) const { return lane(i).message; }
+  double t_ended(std::size_t i) const { return lane(i).t_ended; }
   // kinetic, gravity, spring, collision, total
   val energy(std::size_t i) const {
-    const particles::Energy& E = session_->lane(i).energy;
+    const particles::Energy& E = lane(i).energy;
     return float64_array(
         std::vector<double>{E.kinetic, E.gravity, E.spring, E.collision, E.total()});
   }
   // Every particle's position (D per particle, scene order), then every velocity
   val state(std::size_t i) const {
+    if (i >= lanes()) return float64_array(std::vector<double>{});
     const std::size_t n = std::size_t(dimension()) * particles();
     std::vector<double> pv(2 * n);
     session_->scene_state(i, std::span(pv).first(n), std::span(pv).subspan(n));
@@ -131,6 +142,10 @@ class Lab {
   }
 
  private:
+  const Lane& lane(std::size_t i) const {
+    static const Lane none;
+    return i < lanes() ? session_->lane(i) : none;
+  }
   std::unique_ptr<LabSession> session_;
   std::size_t error_line_ = 0, error_column_ = 0;
 };
@@ -148,6 +163,12 @@ std::string scene_text(const std::string& name) {
   return "";
 }
 
+bool known_method(const std::string& name) {
+  for (const MethodInfo* info : lab_methods())
+    if (info->name == name) return true;
+  return false;
+}
+
 std::string method_names() {
   std::string list;
   for (const MethodInfo* info : lab_methods()) list += (list.empty() ? "" : ",") + info->name;
@@ -156,6 +177,7 @@ std::string method_names() {
 
 // One line on the method, for the page's list
 std::string method_description(const std::string& name) {
+  if (!known_method(name)) return "";
   const MethodInfo& info = lab_method(name);
   return info.description + " (order " + std::to_string(info.order) +
          (info.implicit ? ", implicit" : ", explicit") + ")";
@@ -165,13 +187,16 @@ std::string method_description(const std::string& name) {
 // y' = lambda y (negative: the sign flips each step).  NaN for a method
 // without one (symplectic Euler and Verlet act on y = [x; v] only).
 double amplification(const std::string& name, double z) {
+  if (!known_method(name)) return std::numeric_limits<double>::quiet_NaN();
   const MethodInfo& info = lab_method(name);
   if (!info.stability_function) return std::numeric_limits<double>::quiet_NaN();
   return info.stability_function(std::complex<double>(z, 0.0)).real();
 }
 
 // Their limit on x'' = -omega^2 x: stable while omega dt is at most this (0 if unknown)
-double oscillator_limit(const std::string& name) { return lab_method(name).oscillator_limit; }
+double oscillator_limit(const std::string& name) {
+  return known_method(name) ? lab_method(name).oscillator_limit : 0.0;
+}
 
 }  // namespace
 }  // namespace stepwise::lab

@@ -54,6 +54,13 @@ LabSession::LabSession(std::string_view scene_text, const std::string& file_name
 
 double LabSession::scene_dt() const { return scene_.simulation.dt.value_or(1e-3); }
 
+SolveOptions LabSession::options_for(double dt) const {
+  SolveOptions options;  // as simulate's: dt and the scene's finite range
+  options.dt = dt;
+  options.largest_magnitude = system_->largest_finite_magnitude();
+  return options;
+}
+
 void LabSession::start(const std::vector<std::string>& methods, double dt) {
   if (methods.empty() || methods.size() > max_lanes)
     throw UsageError("pick one to " + std::to_string(max_lanes) + " methods");
@@ -63,6 +70,9 @@ void LabSession::start(const std::vector<std::string>& methods, double dt) {
     Lane lane;
     lane.method = name;
     lane.integrator = entry_named(name).make();
+    // What the method needs of the scene (a free particle for Verlet's
+    // y = [x; v]) is refused now, as simulate refuses it, not at the first step
+    check_request(lane.integrator->info(), *system_, 0.0, dt, options_for(dt));
     lane.y = y0_;
     lane.energy = system_->energy(lane.y);
     lanes.push_back(std::move(lane));
@@ -73,9 +83,7 @@ void LabSession::start(const std::vector<std::string>& methods, double dt) {
 
 void LabSession::advance(std::uint64_t steps) {
   if (steps == 0) return;
-  SolveOptions options;  // as simulate's: dt and the scene's finite range
-  options.dt = dt_;
-  options.largest_magnitude = system_->largest_finite_magnitude();
+  SolveOptions options = options_for(dt_);
   options.max_steps = steps;
   for (Lane& lane : lanes_) {
     if (lane.status != SolveStatus::ok) continue;
@@ -83,7 +91,15 @@ void LabSession::advance(std::uint64_t steps) {
     // The grid point t_k = 0 + k dt, as one run from 0 computes it
     const double t_end = static_cast<double>(lane.steps + steps) * dt_;
     piece_start_ = lane.y;
-    const SolveResult result = lane.integrator->integrate(*system_, lane.t, t_end, lane.y, options);
+    SolveResult result;
+    try {
+      result = lane.integrator->integrate(*system_, lane.t, t_end, lane.y, options);
+    } catch (const std::exception& e) {  // start() checked the request: not expected
+      result.status = SolveStatus::failed;
+      result.message = e.what();
+      result.t_reached = lane.t;
+      lane.y = piece_start_;
+    }
     lane.rhs_evals += result.statistics.rhs_evals;
     lane.status = result.status;
     lane.message = result.message;

@@ -63,7 +63,8 @@ class LabSession {
 
   // Every method from the scene's initial state, at step dt.  Throws
   // UsageError for an unknown method, a dt not finite and > 0, or no method
-  // or more than max_lanes.
+  // or more than max_lanes, and MissingCapability for a method the scene
+  // cannot take (Verlet where every particle is pinned).
   void start(const std::vector<std::string>& methods, double dt);
   // Every method still running takes `steps` more steps; one that diverged
   // or failed stays where it ended, with its message.
@@ -85,6 +86,7 @@ class LabSession {
   double dt_ = 0.0;
   std::vector<Lane> lanes_;
   std::vector<double> piece_start_;
+  SolveOptions options_for(double dt) const;
 };
 
 }  // namespace stepwise::lab

@@ -12,7 +12,7 @@ namespace {
 class MultistepMethod final : public FixedStepMethod {
  public:
   MultistepMethod(MethodInfo info, const MultistepFormula& formula, const std::string& start)
-      : FixedStepMethod(std::move(info)), k_(formula.steps()) {
+      : FixedStepMethod(std::move(info), /*resumable=*/false), k_(formula.steps()) {
     for (const Coefficient& a : formula.alpha) alpha_.push_back(a.value);
     for (const Coefficient& b : formula.beta) beta_.push_back(b.value);
     start_ = make_method(start);

@@ -86,7 +86,8 @@ TEST_CASE("a lab run taken in pieces ends where simulate's one run ends, bit for
                        Case{"newtons_cradle", 1e-4, 40}, Case{"bouncing_balls", 1e-3, 40}}) {
     lab::LabSession session(shipped(c.scene), std::string(c.scene) + ".toml");
     for (const MethodInfo* info : lab::lab_methods()) {
-      if (std::string(c.scene) == "bouncing_balls" && info->implicit) continue;  // time: 3D boxes
+      // Time: Newton through the balls' many contacts
+      if (std::string(c.scene) == "bouncing_balls" && info->implicit) continue;
       INFO(c.scene << " with " << info->name);
       session.start({info->name}, c.dt);
       for (std::uint64_t done = 0; done < c.steps; done += 7)
@@ -158,7 +159,8 @@ TEST_CASE("a scene the lab cannot read is located in its text", "[lab]") {
   }
 }
 
-TEST_CASE("a continued run must be fixed-step and start on the earlier run's grid", "[lab]") {
+TEST_CASE("a continued run must be of a one-step fixed-step method and start on its grid",
+          "[lab]") {
   lab::LabSession session(shipped("spring"), "spring.toml");
   const particles::ParticleSystem& system = session.system();
   std::vector<double> y(system.dimension());
@@ -168,8 +170,17 @@ TEST_CASE("a continued run must be fixed-step and start on the earlier run's gri
   options.continues = SolveOptions::Continued{0.0, 1.1, 0};
   CHECK_THROWS_WITH(make_rk4()->integrate(system, 0.25, 1.0, y, options),
                     Catch::Contains("on the earlier run's grid"));
-  options.dt.reset();
-  options.rtol = 1e-6;
+  // dopri5 picks its own steps, or runs its own fixed-step loop: no continuing
   CHECK_THROWS_WITH(make_dopri5()->integrate(system, 0.0, 1.0, y, options),
-                    Catch::Contains("only a fixed-step run"));
+                    Catch::Contains("cannot continue an earlier run"));
+}
+
+TEST_CASE("a method the scene cannot take is refused when the run starts, not at a step", "[lab]") {
+  // Every particle pinned: no y = [x; v] for Verlet and symplectic Euler
+  lab::LabSession session("dimension = 2\n[[particles]]\nposition = [0.0, 0.0]\npinned = true\n",
+                          "pinned.toml");
+  CHECK_THROWS_AS(session.start({"rk4", "verlet"}, 1e-2), MissingCapability);
+  session.start({"rk4"}, 1e-2);
+  session.advance(3);
+  CHECK(session.lane(0).status == SolveStatus::ok);
 }

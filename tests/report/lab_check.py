@@ -98,6 +98,16 @@ def check_ui(args, scratch, checks):
     checks.check(dahlquist.get("euler_R") == -1.5 and "forward Euler grows" in dahlquist.get("text", ""),
                  f"the Dahlquist panel at k dt = 2.5: R = -1.5, growth ({dahlquist.get('text')!r})")
     checks.check(dahlquist.get("pixels", 0) > 1000, "the Dahlquist panel draws")
+    realtime = verdict.get("realtime", {})
+    checks.check(realtime.get("steps") == realtime.get("expected") and realtime.get("expected", 0) > 0,
+                 f"playing in real time, 0.5 s of clock takes 0.5 s / dt steps ({realtime})")
+    # A link with a misspelt scene and a dt that is no number still opens, on
+    # the spring at its own dt, and the self-test says it did not run what was asked
+    bad = verdict_in(chromium_dom("file://" + args.lab + "?selftest=1&scene=sprng&method=euler&dt=abc&steps=3",
+                                  scratch), "selftest")
+    checks.check(bad.get("ok") is False and bad.get("errors") == [] and bad.get("steps") == 3
+                 and bad.get("scene") == "spring" and bad.get("dt") == 0.02,
+                 f"a link naming no shipped scene and dt=abc opens the spring at its dt 0.02, not ok ({bad})")
 
 
 def check_same_numbers(args, scratch, checks):
