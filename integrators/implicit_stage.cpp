@@ -73,7 +73,13 @@ void ImplicitStage::solve(const OdeSystem& system, double tau, double g, std::sp
     std::copy(Y_trial_.begin(), Y_trial_.end(), Y.begin());
     std::swap(residual_, residual_trial_);
     F_size = trial_size;
-    if (step <= 1.0 && alpha == 1.0) return;
+    // Converged: this update is within the tolerances, or, contracting at the
+    // rate theta = |dY_k| / |dY_k-1| < 1, the updates still to come add up to
+    // at most theta / (1 - theta) |dY_k| <= 1 (Hairer & Wanner, Solving ODEs
+    // II, section IV.8, eq. 8.10)
+    const double theta = k > 0 ? step / previous_step : INFINITY;
+    if (alpha == 1.0 && (step <= 1.0 || (theta < 1.0 && theta / (1.0 - theta) * step <= 1.0)))
+      return;
     // Refresh J at the current iterate when the contraction is slow (rate
     // above 0.3) or the step had to be damped or did not descend
     if (alpha < 1.0 || !descended || step > 0.3 * previous_step) {

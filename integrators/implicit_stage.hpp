@@ -10,7 +10,10 @@
 // times), which keeps Newton on course through strongly nonlinear steps;
 // where no damping helps (a kink: a contact switching on) the full step is
 // taken with a fresh J at its end.  The solve fails after 40 iterations or
-// on a non-finite residual.  Converged when max_i |dY_i| / (atol + rtol |Y_i|) <= 1 with
+// on a non-finite residual.  Converged when the scaled update
+// |dY| = max_i |dY_i| / (atol + rtol |Y_i|) is at most 1, or when the
+// contraction rate theta = |dY_k| / |dY_k-1| < 1 bounds the updates still to
+// come, theta / (1 - theta) |dY_k| <= 1 (Hairer-Wanner IV.8), with
 // rtol = 1e-10, atol = 1e-12 unless settings "newton_rtol"/"newton_atol" say.
 
 #include <span>

@@ -33,6 +33,12 @@ struct ShiftedLinearSolver::Sparse {
   Eigen::Index block = 1;  // the system's position_block_size()
   std::vector<Eigen::Triplet<double>> triplets;
   Matrix M;
+  // Where each entry of J and each diagonal entry go in M's values, for J's
+  // pattern of the last assembly: a Jacobian of the same pattern (springs do
+  // not change between steps) is assembled by values alone
+  std::vector<std::size_t> slot_rows, slot_columns;
+  std::size_t slot_half = 0;
+  std::vector<Eigen::Index> slot, diagonal_slot;  // slot[k] = -1: entry k is not in M
   std::vector<std::size_t> pattern_rows, pattern_columns;  // of the last LU analysis
   std::size_t pattern_half = 0;
   Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>> lu;
@@ -158,6 +164,19 @@ void ShiftedLinearSolver::factor(const OdeSystem& system, double t, std::span<co
 void ShiftedLinearSolver::assemble(double c) {
   Sparse& s = *sparse_;
   const std::size_t m = s.half, size = m > 0 ? m : s.J.rows;
+  // M's entry of J's entry k in row r: -c J (A), or for S the last m rows, -c^2 on
+  // the position columns and -c on the velocity ones
+  const auto weight = [&](std::size_t column) { return m > 0 && column < m ? -c * c : -c; };
+  const std::size_t first_row = m > 0 ? m : 0;
+  if (s.J.row_start == s.slot_rows && s.J.column == s.slot_columns && m == s.slot_half) {
+    double* values = s.M.valuePtr();
+    std::fill(values, values + s.M.nonZeros(), 0.0);
+    for (const Eigen::Index d : s.diagonal_slot) values[d] = 1.0;
+    for (std::size_t r = first_row; r < s.J.rows; ++r)
+      for (std::size_t k = s.J.row_start[r]; k < s.J.row_start[r + 1]; ++k)
+        values[s.slot[k]] += weight(s.J.column[k]) * s.J.value[k];
+    return;
+  }
   s.triplets.clear();
   s.triplets.reserve(s.J.nonzeros() + size);
   for (std::size_t i = 0; i < size; ++i)
@@ -180,8 +199,29 @@ void ShiftedLinearSolver::assemble(double c) {
   }
   s.M.resize(static_cast<Eigen::Index>(size), static_cast<Eigen::Index>(size));
   s.M.setFromTriplets(s.triplets.begin(), s.triplets.end());
+  s.M.makeCompressed();
   s.r.resize(static_cast<Eigen::Index>(size));
   s.z.resize(static_cast<Eigen::Index>(size));
+  // The slots of this pattern, for the next assemblies
+  const auto slot_of = [&](Eigen::Index row, Eigen::Index column) {
+    const int* begin = s.M.innerIndexPtr() + s.M.outerIndexPtr()[column];
+    const int* end = s.M.innerIndexPtr() + s.M.outerIndexPtr()[column + 1];
+    return static_cast<Eigen::Index>(std::lower_bound(begin, end, static_cast<int>(row)) -
+                                     s.M.innerIndexPtr());
+  };
+  s.slot.assign(s.J.nonzeros(), -1);
+  for (std::size_t r = first_row; r < s.J.rows; ++r)
+    for (std::size_t k = s.J.row_start[r]; k < s.J.row_start[r + 1]; ++k) {
+      const std::size_t j = s.J.column[k];
+      s.slot[k] = slot_of(static_cast<Eigen::Index>(r - first_row),
+                          static_cast<Eigen::Index>(m > 0 && j >= m ? j - m : j));
+    }
+  s.diagonal_slot.resize(size);
+  for (std::size_t i = 0; i < size; ++i)
+    s.diagonal_slot[i] = slot_of(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i));
+  s.slot_rows = s.J.row_start;
+  s.slot_columns = s.J.column;
+  s.slot_half = m;
 }
 
 void ShiftedLinearSolver::factor_sparse_lu() {
