@@ -87,14 +87,16 @@ class ParticleSystemD final : public ParticleSystem {
   Energy energy(std::span<const double> y) const override {
     const ConstPointsView<D> x = positions<D>(y), v = velocities<D>(y);
     Energy energy;
-    for (std::size_t a = 0; a < m_.size(); ++a) energy.kinetic += 0.5 * m_[a] * v.col(a).squaredNorm();
+    for (std::size_t a = 0; a < m_.size(); ++a)
+      energy.kinetic += 0.5 * m_[a] * v.col(a).squaredNorm();
     for (const auto& effect : effects_) effect->add_energy(x, energy);
     return energy;
   }
 
   double energy_scale(std::span<const double> y) const override {
     const Energy E = energy(y);
-    double scale = std::abs(E.kinetic) + std::abs(E.gravity) + std::abs(E.spring) + std::abs(E.collision);
+    double scale =
+        std::abs(E.kinetic) + std::abs(E.gravity) + std::abs(E.spring) + std::abs(E.collision);
     if (g_.squaredNorm() > 0.0) {
       // M |g| L over the box of every particle, pinned ones included
       std::vector<double> p(D * particle_count()), v(D * particle_count());
@@ -123,13 +125,18 @@ class ParticleSystemD final : public ParticleSystem {
     const ConstPointsView<D> x = positions<D>(y), v = velocities<D>(y);
     positions<D>(dydt) = v;
     PointsView<D> f = velocities<D>(dydt);
-    if (effects_.empty()) f.setZero();
-    else effects_.front()->set_forces(x, v, f);
+    if (effects_.empty())
+      f.setZero();
+    else
+      effects_.front()->set_forces(x, v, f);
     for (std::size_t e = 1; e < effects_.size(); ++e) effects_[e]->add_forces(x, v, f);
     for (std::size_t a = 0; a < inverse_m_.size(); ++a) f.col(a) *= inverse_m_[a];
   }
 
-  // J = [0 I; M^-1 df/dp  M^-1 df/dv], assembled from the effects' blocks
+  // J = [0 I; M^-1 df/dp  M^-1 df/dv], assembled from the effects' blocks.
+  // While the effects give their entries at the same places in the same
+  // order (springs do not change; contacts do), J is filled by values alone,
+  // in the order the full assembly adds them, so its sums are the same.
   void evaluate_sparse_jacobian(double, std::span<const double> y,
                                 SparseMatrixCsr& J) const override {
     const ConstPointsView<D> x = positions<D>(y), v = velocities<D>(y);
@@ -137,47 +144,75 @@ class ParticleSystemD final : public ParticleSystem {
     blocks_.clear();
     blocks_.set_column_offset(half);
     for (const auto& effect : effects_) effect->add_jacobian(x, v, blocks_);
+    const auto& entries = blocks_.entries();
+    if (pattern_row_start_.size() != n + 1 || !same_places(entries)) assemble_pattern(n, half);
+    J.rows = J.cols = n;
+    J.row_start = pattern_row_start_;
+    J.column = pattern_column_;
+    J.value.assign(J.column.size(), 0.0);
+    for (std::size_t r = 0; r < half; ++r) J.value[J.row_start[r] + 1] = 1.0;  // p' = v
+    for (std::size_t k = 0; k < sorted_source_.size(); ++k) {
+      const std::size_t e = sorted_source_[k];
+      if (e != diagonal)
+        J.value[sorted_slot_[k]] += entries[e].value * inverse_m_[entries[e].row / D];
+    }
+  }
 
-    // Sort the force entries by (row, column) and add up repeated ones.  Every row
-    // keeps its diagonal entry, zero or not: implicit solvers form I - gamma J
-    // in place only when the diagonal is already in the pattern.  Bucket by row
-    // first (counting sort), then sort each short row by column.
+  // Are the entries where the last pattern's were?
+  bool same_places(const std::vector<typename JacobianBlocks<D>::Entry>& entries) const {
+    if (entries.size() != pattern_places_.size()) return false;
+    for (std::size_t e = 0; e < entries.size(); ++e)
+      if (entries[e].row != pattern_places_[e].first ||
+          entries[e].column != pattern_places_[e].second)
+        return false;
+    return true;
+  }
+
+  // J's pattern from the entries: sorted by (row, column), repeated ones added
+  // up.  Every row keeps its diagonal entry, zero or not: implicit solvers form
+  // I - gamma J in place only when the diagonal is already in the pattern.
+  // Bucket by row first (counting sort), then sort each short row by column
+  // (ties by entry, so the order of the additions is fixed).
+  void assemble_pattern(std::size_t n, std::size_t half) const {
+    const auto& entries = blocks_.entries();
+    pattern_places_.resize(entries.size());
+    for (std::size_t e = 0; e < entries.size(); ++e)
+      pattern_places_[e] = {entries[e].row, entries[e].column};
     row_fill_.assign(n + 1, 0);
-    for (const auto& e : blocks_.entries()) ++row_fill_[half + e.row + 1];
+    for (const auto& e : entries) ++row_fill_[half + e.row + 1];
     for (std::size_t r = half; r < n; ++r) ++row_fill_[r + 1];
     for (std::size_t r = 0; r < n; ++r) row_fill_[r + 1] += row_fill_[r];
     triplets_.resize(row_fill_[n]);
     row_next_.assign(row_fill_.begin(), row_fill_.end() - 1);
-    for (const auto& e : blocks_.entries())
-      triplets_[row_next_[half + e.row]++] = {half + e.row, e.column, e.value * inverse_m_[e.row / D]};
-    for (std::size_t r = half; r < n; ++r) triplets_[row_next_[r]++] = {r, r, 0.0};
+    for (std::size_t e = 0; e < entries.size(); ++e)
+      triplets_[row_next_[half + entries[e].row]++] = {half + entries[e].row, entries[e].column, e};
+    for (std::size_t r = half; r < n; ++r) triplets_[row_next_[r]++] = {r, r, diagonal};
     for (std::size_t r = half; r < n; ++r)
       std::sort(triplets_.begin() + static_cast<std::ptrdiff_t>(row_fill_[r]),
                 triplets_.begin() + static_cast<std::ptrdiff_t>(row_fill_[r + 1]),
-                [](const auto& a, const auto& b) { return a.column < b.column; });
-    J.rows = J.cols = n;
-    J.row_start.assign(n + 1, 0);
-    J.column.clear();
-    J.value.clear();
+                [](const Triplet& a, const Triplet& b) {
+                  return a.column != b.column ? a.column < b.column : a.source < b.source;
+                });
+    pattern_row_start_.assign(n + 1, 0);
+    pattern_column_.clear();
     // Rows of p' = v: the zero diagonal, and 1 at the matching velocity
     for (std::size_t r = 0; r < half; ++r) {
-      J.column.push_back(r);
-      J.value.push_back(0.0);
-      J.column.push_back(half + r);
-      J.value.push_back(1.0);
-      J.row_start[r + 1] = J.column.size();
+      pattern_column_.push_back(r);
+      pattern_column_.push_back(half + r);
+      pattern_row_start_[r + 1] = pattern_column_.size();
     }
+    sorted_source_.resize(triplets_.size());
+    sorted_slot_.resize(triplets_.size());
     std::size_t k = 0;
     for (std::size_t r = half; r < n; ++r) {
       for (; k < triplets_.size() && triplets_[k].row == r; ++k) {
-        if (J.column.size() > J.row_start[r] && J.column.back() == triplets_[k].column)
-          J.value.back() += triplets_[k].value;
-        else {
-          J.column.push_back(triplets_[k].column);
-          J.value.push_back(triplets_[k].value);
-        }
+        if (pattern_column_.size() == pattern_row_start_[r] ||
+            pattern_column_.back() != triplets_[k].column)
+          pattern_column_.push_back(triplets_[k].column);
+        sorted_source_[k] = triplets_[k].source;
+        sorted_slot_[k] = pattern_column_.size() - 1;
       }
-      J.row_start[r + 1] = J.column.size();
+      pattern_row_start_[r + 1] = pattern_column_.size();
     }
   }
 
@@ -240,15 +275,17 @@ class ParticleSystemD final : public ParticleSystem {
         std::move(walls), options.contact_search));
   }
 
+  // An entry of J in the making: where it goes, and which of the blocks'
+  // entries it is (diagonal: the zero that keeps every diagonal in the pattern)
   struct Triplet {
-    std::size_t row, column;
-    double value;
+    std::size_t row, column, source;
   };
+  static constexpr std::size_t diagonal = std::numeric_limits<std::size_t>::max();
 
   std::string name_;
-  std::vector<std::uint32_t> free_index_;  // scene particle -> free particle (or not_free)
-  std::vector<double> m_, inverse_m_;      // per free particle
-  Vec<D> g_ = Vec<D>::Zero();              // gravity, m/s^2 (zero without it)
+  std::vector<std::uint32_t> free_index_;           // scene particle -> free particle (or not_free)
+  std::vector<double> m_, inverse_m_;               // per free particle
+  Vec<D> g_ = Vec<D>::Zero();                       // gravity, m/s^2 (zero without it)
   Eigen::Matrix<double, D, Eigen::Dynamic> p_all_;  // initial positions of all particles
   std::vector<double> y0_;
   std::vector<std::unique_ptr<Effect<D>>> effects_;
@@ -256,6 +293,11 @@ class ParticleSystemD final : public ParticleSystem {
   mutable JacobianBlocks<D> blocks_;
   mutable std::vector<Triplet> triplets_;
   mutable std::vector<std::size_t> row_fill_, row_next_;  // row starts of triplets_, fill cursors
+  // The pattern of the last assembly: where the blocks' entries were, J's
+  // rows and columns, and for each sorted triplet its entry and its slot in J
+  mutable std::vector<std::pair<std::size_t, std::size_t>> pattern_places_;
+  mutable std::vector<std::size_t> pattern_row_start_, pattern_column_;
+  mutable std::vector<std::size_t> sorted_source_, sorted_slot_;
 };
 
 }  // namespace
