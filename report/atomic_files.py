@@ -59,8 +59,18 @@ _umask = _current_umask()
 
 def replace_atomically(path, write, mode="wb"):
     folder = os.path.dirname(path) or "."
-    descriptor, temporary = tempfile.mkstemp(dir=folder, prefix="." + os.path.basename(path) + ".tmp-")
+    # SIGINT and SIGTERM wait while mkstemp makes the temporary: its Python
+    # code runs on after the file exists, and a signal there (found by CI)
+    # would raise before this function knows the name to remove.  Let through
+    # inside the try, they raise where the except clause removes it.
+    mask = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
     try:
+        descriptor, temporary = tempfile.mkstemp(dir=folder, prefix="." + os.path.basename(path) + ".tmp-")
+    except BaseException:
+        signal.pthread_sigmask(signal.SIG_SETMASK, mask)
+        raise
+    try:
+        signal.pthread_sigmask(signal.SIG_SETMASK, mask)
         # mkstemp makes it 0600; a figure is as readable as any file the user makes
         os.fchmod(descriptor, 0o666 & ~_umask)
         # Text as UTF-8 whatever the locale; a byte no path could decode (a folder
