@@ -13,7 +13,7 @@ SolveResult FixedStepMethod::integrate(const OdeSystem& system, double t0, doubl
                                        const Observer& observe) {
   check_request(info_, system, t0, t_end, options);
   // A continued run keeps what this instance carried from its earlier pieces
-  // (Verlet's last acceleration, Newton's last Jacobian): the same instance ran them
+  // (Verlet's last acceleration, counts of its statistics): the same instance ran them
   if (!options.continues || options.continues->steps_before == 0) prepare(system, options);
   // Only implicit methods fail a step (Newton); they keep the state to retry from
   saved_.assign(info_.implicit ? max_split_depth + 1 : 0, std::vector<double>(y.size()));
