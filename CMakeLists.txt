@@ -25,6 +25,7 @@ if(EMSCRIPTEN)
 else()
   # Every dependency is a Debian 12 package found through its imported target.
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  find_package(Threads REQUIRED)  # the particle system's thread team
   find_package(SUNDIALS 6.4 REQUIRED)
   find_package(GSL 2.7 REQUIRED)
   find_package(tomlplusplus 3.3 REQUIRED)
@@ -145,6 +146,7 @@ file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/stepwiseConfig.cmake @ONLY CONTENT [
 # experiments) or stepwise::cli (the command line as run_command_line).
 include(CMakeFindDependencyMacro)
 find_dependency(Eigen3 3.4 NO_MODULE)
+find_dependency(Threads)
 find_dependency(SUNDIALS 6.4)
 find_dependency(GSL 2.7)
 find_dependency(tomlplusplus 3.3)

@@ -232,7 +232,8 @@ void write_summary(std::ostream& out, const SimulateRequest& request, const Part
     out << (i ? ", " : "")
         << json_string(UsageError::spelled(
                outcome.warnings[i], [](std::string_view name) { return std::string(name); }));
-  out << "],\n  \"dimension\": " << system.space_dimension()
+  out << "],\n  \"threads\": " << system.threads()
+      << ",\n  \"dimension\": " << system.space_dimension()
       << ",\n  \"particles\": " << system.particle_count()
       << ",\n  \"free_particles\": " << system.free_particle_count() << "\n}\n";
 }
@@ -244,7 +245,8 @@ SimulateOutcome run_simulate(const SimulateRequest& request) {
   const particles::Scene scene =
       request.scene_text ? particles::read_scene_text(*request.scene_text, request.scene.string())
                          : particles::read_scene_file(request.scene);
-  const std::unique_ptr<ParticleSystem> system = particles::make_particle_system(scene);
+  const std::unique_ptr<ParticleSystem> system =
+      particles::make_particle_system(scene, {.threads = request.threads});
   const Settings settings = settle(request, scene, *system);
 
   SimulateOutcome outcome;

@@ -39,6 +39,9 @@ struct SimulateRequest {
   std::optional<double>
       frame_dt;  // frames at 0, frame_dt, 2 frame_dt, ... and until (not with output_every)
   std::map<std::string, std::string> settings;  // method settings (linear_solver = klu)
+  // Threads of the scene's derivative (ParticleSystemOptions::threads; 0: the
+  // machine's cores); the results are the same bits for any count
+  unsigned threads = 0;
   std::filesystem::path out = "report/out/simulate";
   bool quiet = false;  // no progress on stderr (it shows only on a terminal anyway)
   // Told each warning as it arises (before the run for what is known then);

@@ -25,7 +25,7 @@ class Euler final : public FixedStepMethod {
 
   void step(const OdeSystem& system, double t_n, double h, std::span<double> y) override {
     system.derivative(t_n, y, f_n_);
-    add_scaled_in_place(y, h, f_n_);
+    add_scaled_in_place(system, y, h, f_n_);
   }
 
  private:

@@ -30,10 +30,12 @@ class Heun final : public FixedStepMethod {
   void step(const OdeSystem& system, double t_n, double h, std::span<double> y) override {
     // Predict with forward Euler
     system.derivative(t_n, y, k1_);
-    add_scaled(y, h, k1_, y_pred_);
+    add_scaled(system, y, h, k1_, y_pred_);
     // Correct with the trapezoidal rule
     system.derivative(t_n + h, y_pred_, k2_);
-    for (std::size_t i = 0; i < y.size(); ++i) y[i] += 0.5 * h * (k1_[i] + k2_[i]);
+    system.for_each_part([&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) y[i] += 0.5 * h * (k1_[i] + k2_[i]);
+    });
   }
 
  private:

@@ -29,9 +29,9 @@ class Midpoint final : public FixedStepMethod {
   void step(const OdeSystem& system, double t_n, double h, std::span<double> y) override {
     system.derivative(t_n, y, k1_);
     // Half a step to the midpoint, then the full step with its slope
-    add_scaled(y, 0.5 * h, k1_, y_mid_);
+    add_scaled(system, y, 0.5 * h, k1_, y_mid_);
     system.derivative(t_n + 0.5 * h, y_mid_, k2_);
-    add_scaled_in_place(y, h, k2_);
+    add_scaled_in_place(system, y, h, k2_);
   }
 
  private:

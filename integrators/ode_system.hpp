@@ -96,10 +96,27 @@ class OdeSystem {
   // preconditioner of the implicit methods aggregates them as one.
   virtual std::size_t position_block_size() const { return 1; }
 
+  // An element-wise loop over the state, body(begin, end) on pieces that
+  // cover [0, dimension()) once, run where the system's derivative runs each
+  // piece: a system that evaluates on several threads runs each piece on the
+  // thread that computes those entries' slopes, so a method's stage sums
+  // stay in that thread's cache.  body must treat each entry alone (a sum
+  // over the state is not element-wise); then any split gives the same bits.
+  // The default is one piece on the caller.
+  template <class Body>
+  void for_each_part(const Body& body) const {
+    run_parts(&body, [](const void* b, std::size_t begin, std::size_t end) {
+      (*static_cast<const Body*>(b))(begin, end);
+    });
+  }
+
   const EvaluationCounts& counts() const { return counts_; }
   void reset_counts() const { counts_ = {}; }
 
  protected:
+  using PartTask = void (*)(const void* body, std::size_t begin, std::size_t end);
+  // for_each_part's loop: task(body, begin, end) over the pieces
+  virtual void run_parts(const void* body, PartTask task) const { task(body, 0, dimension()); }
   virtual void evaluate_derivative(double t, std::span<const double> y,
                                    std::span<double> dydt) const = 0;
   // Default: scatter the sparse Jacobian into the dense one.

@@ -28,16 +28,19 @@ class Rk4 final : public FixedStepMethod {
   }
 
   void step(const OdeSystem& system, double t_n, double h, std::span<double> y) override {
+    // The stage sums run where the system evaluates (for_each_part)
     system.derivative(t_n, y, k1_);
-    add_scaled(y, 0.5 * h, k1_, y_stage_);
+    add_scaled(system, y, 0.5 * h, k1_, y_stage_);
     system.derivative(t_n + 0.5 * h, y_stage_, k2_);
-    add_scaled(y, 0.5 * h, k2_, y_stage_);
+    add_scaled(system, y, 0.5 * h, k2_, y_stage_);
     system.derivative(t_n + 0.5 * h, y_stage_, k3_);
-    add_scaled(y, h, k3_, y_stage_);
+    add_scaled(system, y, h, k3_, y_stage_);
     system.derivative(t_n + h, y_stage_, k4_);
     // Combine the four slopes with Simpson's weights
-    for (std::size_t i = 0; i < y.size(); ++i)
-      y[i] += h / 6.0 * (k1_[i] + 2.0 * k2_[i] + 2.0 * k3_[i] + k4_[i]);
+    system.for_each_part([&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+        y[i] += h / 6.0 * (k1_[i] + 2.0 * k2_[i] + 2.0 * k3_[i] + k4_[i]);
+    });
   }
 
  private:

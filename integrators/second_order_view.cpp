@@ -12,12 +12,16 @@ SecondOrderView::SecondOrderView(const OdeSystem& system)
   dydt_.resize(2 * m_);
 }
 
-void SecondOrderView::acceleration(double t, std::span<const double> x,
-                                   std::span<const double> v, std::span<double> a) {
-  std::copy(x.begin(), x.end(), y_.begin());
-  std::copy(v.begin(), v.end(), y_.begin() + static_cast<std::ptrdiff_t>(m_));
+void SecondOrderView::acceleration(double t, std::span<const double> x, std::span<const double> v,
+                                   std::span<double> a) {
+  const std::size_t m = m_;
+  system_->for_each_part([&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) y_[i] = i < m ? x[i] : v[i - m];
+  });
   system_->derivative(t, y_, dydt_);
-  std::copy(dydt_.begin() + static_cast<std::ptrdiff_t>(m_), dydt_.end(), a.begin());
+  for_each_velocity_part([&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) a[i] = dydt_[m + i];
+  });
 }
 
 }  // namespace stepwise

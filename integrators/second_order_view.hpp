@@ -25,6 +25,22 @@ class SecondOrderView {
   void acceleration(double t, std::span<const double> x, std::span<const double> v,
                     std::span<double> a);
 
+  // Element-wise loops over the velocity or the position half, body(begin,
+  // end) with indices into v or x, piece by piece where the system evaluates
+  // (OdeSystem::for_each_part)
+  template <class Body>
+  void for_each_velocity_part(const Body& body) const {
+    system_->for_each_part([&](std::size_t begin, std::size_t end) {
+      if (end > m_) body(begin > m_ ? begin - m_ : 0, end - m_);
+    });
+  }
+  template <class Body>
+  void for_each_position_part(const Body& body) const {
+    system_->for_each_part([&](std::size_t begin, std::size_t end) {
+      if (begin < m_) body(begin, end < m_ ? end : m_);
+    });
+  }
+
  private:
   const OdeSystem* system_ = nullptr;
   std::size_t m_ = 0;

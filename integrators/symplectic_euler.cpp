@@ -32,8 +32,12 @@ class SymplecticEuler final : public FixedStepMethod {
     const std::span<double> x = view_.x(y), v = view_.v(y);
     // Kick the velocity, then drift the position with it
     view_.acceleration(t_n, x, v, a_n_);
-    add_scaled_in_place(v, h, a_n_);
-    add_scaled_in_place(x, h, v);
+    view_.for_each_velocity_part([&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) v[i] += h * a_n_[i];
+    });
+    view_.for_each_position_part([&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) x[i] += h * v[i];
+    });
   }
 
  private:

@@ -40,12 +40,20 @@ class Verlet final : public FixedStepMethod {
     const std::span<double> x = view_.x(y), v = view_.v(y);
     if (!have_a_n_) view_.acceleration(t_n, x, v, a_n_);
     // Half kick, drift, then the acceleration at the new position
-    add_scaled_in_place(v, 0.5 * h, a_n_);
-    add_scaled_in_place(x, h, v);
-    add_scaled(v, 0.5 * h, a_n_, v_star_);
+    view_.for_each_velocity_part([&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) v[i] += 0.5 * h * a_n_[i];
+    });
+    view_.for_each_position_part([&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) x[i] += h * v[i];
+    });
+    view_.for_each_velocity_part([&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) v_star_[i] = v[i] + 0.5 * h * a_n_[i];
+    });
     view_.acceleration(t_n + h, x, v_star_, a_n_);
     // Second half kick with a_{n+1}
-    add_scaled_in_place(v, 0.5 * h, a_n_);
+    view_.for_each_velocity_part([&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) v[i] += 0.5 * h * a_n_[i];
+    });
     have_a_n_ = true;
   }
 

@@ -8,6 +8,9 @@
 //     Jacobi preconditioner, and by the sparse LU (the default below): the
 //     multigrid keeps the iterations per solve nearly flat, so its cost grows
 //     about linearly with N^2, where Jacobi's iterations and the LU's fill grow.
+//   - rk4 on N x N stiff cloths, N = 32, 64, 128, on one thread and two
+//     (ParticleSystemOptions::threads): the derivative's loops and rk4's
+//     stage sums split by particles (OdeSystem::for_each_part).
 // Run:  build/release/experiments/benchmarks/stiff_scale_benchmark
 // (the dense CVODE case factors a 6144 x 6144 matrix a few times: about a minute).
 
@@ -42,8 +45,8 @@ Scene stiff_cloth(std::size_t N) {
 }
 
 void solve(benchmark::State& state, const std::string& method, const SolveOptions& options,
-           std::size_t N, double T) {
-  const auto system = make_particle_system(stiff_cloth(N));
+           std::size_t N, double T, unsigned threads = 1) {
+  const auto system = make_particle_system(stiff_cloth(N), {.threads = threads});
   std::vector<double> y0(system->dimension()), y(system->dimension());
   system->initial_state(y0);
   auto integrator = make_method(method);
@@ -56,6 +59,7 @@ void solve(benchmark::State& state, const std::string& method, const SolveOption
     benchmark::DoNotOptimize(y.data());
   }
   state.counters["states"] = static_cast<double>(system->dimension());
+  state.counters["threads"] = static_cast<double>(system->threads());
   state.counters["steps"] = static_cast<double>(last.steps);
   state.counters["rhs_evals"] = static_cast<double>(last.rhs_evals);
   state.counters["setups"] = static_cast<double>(last.linear_solver_setups);
@@ -117,6 +121,24 @@ BENCHMARK_CAPTURE(BM_stiff_cloth_two_seconds, sparse_lu, "sparse")
 BENCHMARK_CAPTURE(BM_stiff_cloth_two_seconds, multigrid, "iterative")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+
+// Both cores: rk4 at its stable step (2e-4, the cloth's omega h ~ 1) over
+// 20 ms of an N x N stiff cloth on 1 and 2 threads (the same bits).  The
+// ratio of the two lines is the speed-up; compare lines of one run only.
+void BM_rk4_stiff_cloth_threads(benchmark::State& state) {
+  SolveOptions options;
+  options.dt = 2e-4;
+  solve(state, "rk4", options, static_cast<std::size_t>(state.range(0)), 0.02,
+        static_cast<unsigned>(state.range(1)));
+}
+BENCHMARK(BM_rk4_stiff_cloth_threads)
+    ->Args({32, 1})
+    ->Args({32, 2})
+    ->Args({64, 1})
+    ->Args({64, 2})
+    ->Args({128, 1})
+    ->Args({128, 2})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,5 +1,5 @@
 // `stepwise simulate SCENE [--method M] [--dt DT | --rtol R --atol A] [--until T]
-//  [--output-every N] [--out DIR]`
+//  [--output-every N] [--threads N] [--out DIR]`
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <stdexcept>
@@ -34,6 +34,11 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--setting", *settings,
                       "Method setting KEY=VALUE, repeatable (linear_solver=klu for CVODE)");
   command->add_option("--out", request->out, "Output folder")->capture_default_str();
+  command
+      ->add_option("--threads", request->threads,
+                   "Threads of the derivative (0: every core; scenes under 2048 free particles "
+                   "use one); the results do not depend on it")
+      ->capture_default_str();
   command->add_flag("--quiet", request->quiet, "No progress on stderr");
   command->callback([request, settings] {
     request->settings = setting_assignments(*settings);

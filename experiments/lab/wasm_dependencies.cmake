@@ -23,6 +23,9 @@ set_target_properties(tomlplusplus::tomlplusplus PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES ${CMAKE_BINARY_DIR}/toml_include
   INTERFACE_COMPILE_DEFINITIONS TOML_HEADER_ONLY=1)
 
+# One thread in the page (ThreadTeam runs every loop on the caller there)
+add_library(Threads::Threads INTERFACE IMPORTED)
+
 # The code throws (UsageError, SceneError) and catches: exceptions on in
 # every object and the link
 add_compile_options(-fexceptions)

@@ -7,8 +7,9 @@ add_library(stepwise_particles
   generators.cpp
   scene_reader.cpp
   scene_warnings.cpp
+  thread_team.cpp
 )
 add_library(stepwise::particles ALIAS stepwise_particles)
 target_link_libraries(stepwise_particles
-  PUBLIC stepwise::ode_system Eigen3::Eigen
+  PUBLIC stepwise::ode_system Eigen3::Eigen Threads::Threads
   PRIVATE stepwise::system_support tomlplusplus::tomlplusplus $<BUILD_INTERFACE:stepwise::warnings>)

@@ -15,6 +15,7 @@
 #include "gravity.hpp"
 #include "particle_system.hpp"
 #include "spring.hpp"
+#include "thread_team.hpp"
 
 namespace stepwise::particles {
 
@@ -62,11 +63,9 @@ class Effect {
   // The names this effect reports in a run's summary.
   virtual std::vector<std::string> names() const = 0;
   // f += this effect's forces (f: D x n free particles)
-  virtual void add_forces(ConstPointsView<D> x, ConstPointsView<D> v,
-                          PointsView<D> f) const = 0;
+  virtual void add_forces(ConstPointsView<D> x, ConstPointsView<D> v, PointsView<D> f) const = 0;
   // f = this effect's forces: the first effect of a system sets f, saving a pass over zeros
-  virtual void set_forces(ConstPointsView<D> x, ConstPointsView<D> v,
-                          PointsView<D> f) const {
+  virtual void set_forces(ConstPointsView<D> x, ConstPointsView<D> v, PointsView<D> f) const {
     f.setZero();
     add_forces(x, v, f);
   }
@@ -79,26 +78,38 @@ class Effect {
 template <int D>
 class GravityEffect final : public Effect<D> {
  public:
-  GravityEffect(std::vector<double> m, const Vec<D>& g) : m_(std::move(m)), g_(g) {}
+  // team: the system's threads, or null for one
+  GravityEffect(std::vector<double> m, const Vec<D>& g, ThreadTeam* team)
+      : m_(std::move(m)), g_(g), team_(team) {}
   std::vector<std::string> names() const override { return {"gravity"}; }
-  void add_forces(ConstPointsView<D>, ConstPointsView<D>,
-                  PointsView<D> f) const override {
-    for (std::size_t a = 0; a < m_.size(); ++a) f.col(a) += gravity_force<D>(m_[a], g_);
+  void add_forces(ConstPointsView<D>, ConstPointsView<D>, PointsView<D> f) const override {
+    over_particles([&](std::size_t a) { f.col(a) += gravity_force<D>(m_[a], g_); });
   }
-  void set_forces(ConstPointsView<D>, ConstPointsView<D>,
-                  PointsView<D> f) const override {
-    for (std::size_t a = 0; a < m_.size(); ++a) f.col(a) = gravity_force<D>(m_[a], g_);
+  void set_forces(ConstPointsView<D>, ConstPointsView<D>, PointsView<D> f) const override {
+    over_particles([&](std::size_t a) { f.col(a) = gravity_force<D>(m_[a], g_); });
   }
-  void add_jacobian(ConstPointsView<D>, ConstPointsView<D>,
-                    JacobianBlocks<D>&) const override {}  // constant force
+  void add_jacobian(ConstPointsView<D>, ConstPointsView<D>, JacobianBlocks<D>&) const override {
+  }  // constant force
   void add_energy(ConstPointsView<D> x, Energy& energy) const override {
     for (std::size_t a = 0; a < m_.size(); ++a)
       energy.gravity += gravity_energy<D>(m_[a], g_, x.col(a));
   }
 
  private:
+  template <class PerParticle>
+  void over_particles(const PerParticle& body) const {
+    const auto range = [&](std::size_t begin, std::size_t end) {
+      for (std::size_t a = begin; a < end; ++a) body(a);
+    };
+    if (team_)
+      team_->run(m_.size(), range);
+    else
+      range(0, m_.size());
+  }
+
   std::vector<double> m_;  // kg, per free particle
   Vec<D> g_;               // m/s^2
+  ThreadTeam* team_;
 };
 
 // Springs, and with Damped their dampers, packed: springs between two free
@@ -116,8 +127,12 @@ class SpringEffect final : public Effect<D> {
     double k, l_ab, c;
   };
 
-  SpringEffect(std::vector<PairSpring> pairs, std::vector<AnchoredSpring> anchored)
-      : pairs_(std::move(pairs)), anchored_(std::move(anchored)) {}
+  // team: the system's threads (free_count particles), or null for one
+  SpringEffect(std::vector<PairSpring> pairs, std::vector<AnchoredSpring> anchored,
+               std::size_t free_count, ThreadTeam* team)
+      : pairs_(std::move(pairs)), anchored_(std::move(anchored)), team_(team) {
+    if (team_) index_incidence(free_count);
+  }
 
   std::vector<std::string> names() const override {
     if (Damped) return {"springs", "dampers"};
@@ -130,16 +145,17 @@ class SpringEffect final : public Effect<D> {
     // caller can reach, which would reload the views' pointers every spring
     const ConstPointsView<D> x = x_view, v = v_view;
     PointsView<D> f = f_view;
+    if (team_) {
+      add_forces_by_particle(x, v, f);
+      return;
+    }
     for (const PairSpring& s : pairs_) {
-      if constexpr (Damped) add_damped_spring<D>(s.a, s.b, s.k, s.l_ab, s.c, x, v, f);
-      else add_spring<D>(s.a, s.b, s.k, s.l_ab, x, f);
+      if constexpr (Damped)
+        add_damped_spring<D>(s.a, s.b, s.k, s.l_ab, s.c, x, v, f);
+      else
+        add_spring<D>(s.a, s.b, s.k, s.l_ab, x, f);
     }
-    for (const AnchoredSpring& s : anchored_) {
-      const Separation<D> sep = separation<D>(x.col(s.a), s.anchor);
-      const Vec<D> f_a = Damped ? damped_spring_force<D>(sep, v.col(s.a), Vec<D>::Zero(), s.k, s.l_ab, s.c)
-                                : spring_force<D>(sep, s.k, s.l_ab);
-      f.col(s.a) += f_a;
-    }
+    for (const AnchoredSpring& s : anchored_) f.col(s.a) += anchored_force(s, x, v);
   }
 
   void add_jacobian(ConstPointsView<D> x, ConstPointsView<D> v,
@@ -172,8 +188,77 @@ class SpringEffect final : public Effect<D> {
   }
 
  private:
+  static Vec<D> pair_force(const PairSpring& s, const ConstPointsView<D>& x,
+                           const ConstPointsView<D>& v) {
+    const Separation<D> sep = separation<D>(x.col(s.a), x.col(s.b));
+    if constexpr (Damped)
+      return damped_spring_force<D>(sep, v.col(s.a), v.col(s.b), s.k, s.l_ab, s.c);
+    else
+      return spring_force<D>(sep, s.k, s.l_ab);
+  }
+  static Vec<D> anchored_force(const AnchoredSpring& s, const ConstPointsView<D>& x,
+                               const ConstPointsView<D>& v) {
+    const Separation<D> sep = separation<D>(x.col(s.a), s.anchor);
+    if constexpr (Damped)
+      return damped_spring_force<D>(sep, v.col(s.a), Vec<D>::Zero(), s.k, s.l_ab, s.c);
+    else
+      return spring_force<D>(sep, s.k, s.l_ab);
+  }
+
+  // For each particle, its pair springs in index order (2 s, or 2 s + 1 where
+  // it is b, which takes -f_a), then its anchored springs in index order: the
+  // order in which the one-thread loop above adds to it.
+  void index_incidence(std::size_t free_count) {
+    pair_start_.assign(free_count + 1, 0);
+    anchored_start_.assign(free_count + 1, 0);
+    for (const PairSpring& s : pairs_) ++pair_start_[s.a + 1], ++pair_start_[s.b + 1];
+    for (const AnchoredSpring& s : anchored_) ++anchored_start_[s.a + 1];
+    for (std::size_t p = 0; p < free_count; ++p) {
+      pair_start_[p + 1] += pair_start_[p];
+      anchored_start_[p + 1] += anchored_start_[p];
+    }
+    pair_of_.resize(pair_start_.back());
+    anchored_of_.resize(anchored_start_.back());
+    std::vector<std::uint32_t> next(pair_start_.begin(), pair_start_.end() - 1);
+    for (std::uint32_t s = 0; s < pairs_.size(); ++s) {
+      pair_of_[next[pairs_[s].a]++] = 2 * s;
+      pair_of_[next[pairs_[s].b]++] = 2 * s + 1;
+    }
+    next.assign(anchored_start_.begin(), anchored_start_.end() - 1);
+    for (std::uint32_t s = 0; s < anchored_.size(); ++s) anchored_of_[next[anchored_[s].a]++] = s;
+    pair_forces_.resize(D, static_cast<Eigen::Index>(pairs_.size()));
+  }
+
+  // The same sums on the team: each pair spring's f_a once, then each
+  // particle's sum in its one-thread order
+  void add_forces_by_particle(const ConstPointsView<D>& x, const ConstPointsView<D>& v,
+                              PointsView<D>& f) const {
+    team_->run(pairs_.size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t s = begin; s < end; ++s) pair_forces_.col(s) = pair_force(pairs_[s], x, v);
+    });
+    team_->run(pair_start_.size() - 1, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t p = begin; p < end; ++p) {
+        Vec<D> f_p = f.col(p);
+        for (std::size_t k = pair_start_[p]; k < pair_start_[p + 1]; ++k) {
+          const std::uint32_t e = pair_of_[k];
+          if (e & 1u)
+            f_p -= pair_forces_.col(e >> 1);
+          else
+            f_p += pair_forces_.col(e >> 1);
+        }
+        for (std::size_t k = anchored_start_[p]; k < anchored_start_[p + 1]; ++k)
+          f_p += anchored_force(anchored_[anchored_of_[k]], x, v);
+        f.col(p) = f_p;
+      }
+    });
+  }
+
   std::vector<PairSpring> pairs_;
   std::vector<AnchoredSpring> anchored_;
+  ThreadTeam* team_;
+  // With a team: the incidence above and the pair forces f_a, D x pairs
+  std::vector<std::uint32_t> pair_start_, pair_of_, anchored_start_, anchored_of_;
+  mutable Eigen::Matrix<double, D, Eigen::Dynamic> pair_forces_;
 };
 
 // Penalty collisions between spheres (radius > 0) and with walls.  The
@@ -189,8 +274,12 @@ class CollisionEffect final : public Effect<D> {
   CollisionEffect(double k_c, std::vector<std::uint32_t> free_index, std::vector<double> r,
                   Eigen::Matrix<double, D, Eigen::Dynamic> pinned_p, std::vector<Wall> walls,
                   ContactSearch search)
-      : k_c_(k_c), free_index_(std::move(free_index)), r_(std::move(r)), walls_(std::move(walls)),
-        search_(search), grid_(r_) {
+      : k_c_(k_c),
+        free_index_(std::move(free_index)),
+        r_(std::move(r)),
+        walls_(std::move(walls)),
+        search_(search),
+        grid_(r_) {
     const Eigen::Index n_free = static_cast<Eigen::Index>(free_index_.size());
     p_.resize(D, n_free + pinned_p.cols());
     p_.rightCols(pinned_p.cols()) = pinned_p;
@@ -200,8 +289,7 @@ class CollisionEffect final : public Effect<D> {
 
   std::vector<std::string> names() const override { return {"collisions"}; }
 
-  void add_forces(ConstPointsView<D> x, ConstPointsView<D>,
-                  PointsView<D> f) const override {
+  void add_forces(ConstPointsView<D> x, ConstPointsView<D>, PointsView<D> f) const override {
     gather(x);
     f_.setZero();
     for_each_contact([&](std::size_t i, std::size_t j, const Separation<D>& sep, double z) {
@@ -219,8 +307,7 @@ class CollisionEffect final : public Effect<D> {
     }
   }
 
-  void add_jacobian(ConstPointsView<D> x, ConstPointsView<D>,
-                    JacobianBlocks<D>& J) const override {
+  void add_jacobian(ConstPointsView<D> x, ConstPointsView<D>, JacobianBlocks<D>& J) const override {
     gather(x);
     const std::size_t n_free = free_index_.size();
     for_each_contact([&](std::size_t i, std::size_t j, const Separation<D>& sep, double) {

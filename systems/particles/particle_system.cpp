@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "../../integrators/usage_error.hpp"
 #include "effects.hpp"
 
 namespace stepwise::particles {
@@ -34,10 +35,13 @@ class ParticleSystemD final : public ParticleSystem {
     p_all_.resize(D, static_cast<Eigen::Index>(N));
     for (std::size_t i = 0; i < N; ++i) p_all_.col(i) = head<D>(scene.particles[i].position);
 
+    const unsigned threads = options.threads > 0 ? options.threads : hardware_threads();
+    if (threads > 1 && m_.size() >= ParticleSystemOptions::parallel_minimum)
+      team_ = std::make_unique<ThreadTeam>(threads);
     // Only the effects the scene calls for
     if (scene.gravity) {
       g_ = head<D>(*scene.gravity);
-      effects_.push_back(std::make_unique<GravityEffect<D>>(m_, g_));
+      effects_.push_back(std::make_unique<GravityEffect<D>>(m_, g_, team_.get()));
     }
     add_springs<false>(scene);
     add_springs<true>(scene);
@@ -67,6 +71,21 @@ class ParticleSystemD final : public ParticleSystem {
   }
 
   std::string name() const override { return name_; }
+  unsigned threads() const override { return team_ ? team_->size() : 1; }
+
+  // Each thread's piece: the positions and the velocities of the particles
+  // whose forces it sums (the chunks of evaluate_derivative's last loop)
+  void run_parts(const void* body, PartTask task) const override {
+    if (!team_) {
+      task(body, 0, dimension());
+      return;
+    }
+    const std::size_t half = second_order_size();
+    team_->run(inverse_m_.size(), [&](std::size_t begin, std::size_t end) {
+      task(body, D * begin, D * end);
+      task(body, half + D * begin, half + D * end);
+    });
+  }
   const std::vector<std::string>& effects() const override { return effect_names_; }
 
   void initial_state(std::span<double> y0) const override {
@@ -123,14 +142,22 @@ class ParticleSystemD final : public ParticleSystem {
   void evaluate_derivative(double, std::span<const double> y,
                            std::span<double> dydt) const override {
     const ConstPointsView<D> x = positions<D>(y), v = velocities<D>(y);
-    positions<D>(dydt) = v;
-    PointsView<D> f = velocities<D>(dydt);
+    PointsView<D> dx = positions<D>(dydt), f = velocities<D>(dydt);
     if (effects_.empty())
       f.setZero();
     else
       effects_.front()->set_forces(x, v, f);
     for (std::size_t e = 1; e < effects_.size(); ++e) effects_[e]->add_forces(x, v, f);
-    for (std::size_t a = 0; a < inverse_m_.size(); ++a) f.col(a) *= inverse_m_[a];
+    const auto finish = [&](std::size_t begin, std::size_t end) {
+      for (std::size_t a = begin; a < end; ++a) {
+        dx.col(a) = v.col(a);
+        f.col(a) *= inverse_m_[a];
+      }
+    };
+    if (team_)
+      team_->run(inverse_m_.size(), finish);
+    else
+      finish(0, inverse_m_.size());
   }
 
   // J = [0 I; M^-1 df/dp  M^-1 df/dv], assembled from the effects' blocks.
@@ -242,7 +269,8 @@ class ParticleSystemD final : public ParticleSystem {
       // (a spring between two pinned particles moves nothing)
     }
     if (!pairs.empty() || !anchored.empty())
-      effects_.push_back(std::make_unique<Effect>(std::move(pairs), std::move(anchored)));
+      effects_.push_back(
+          std::make_unique<Effect>(std::move(pairs), std::move(anchored), m_.size(), team_.get()));
   }
 
   void add_collisions(const Scene& scene, const ParticleSystemOptions& options) {
@@ -288,6 +316,7 @@ class ParticleSystemD final : public ParticleSystem {
   Vec<D> g_ = Vec<D>::Zero();                       // gravity, m/s^2 (zero without it)
   Eigen::Matrix<double, D, Eigen::Dynamic> p_all_;  // initial positions of all particles
   std::vector<double> y0_;
+  std::unique_ptr<ThreadTeam> team_;  // null: one thread (it outlives the effects using it)
   std::vector<std::unique_ptr<Effect<D>>> effects_;
   std::vector<std::string> effect_names_;
   mutable JacobianBlocks<D> blocks_;
@@ -305,6 +334,10 @@ class ParticleSystemD final : public ParticleSystem {
 std::unique_ptr<ParticleSystem> make_particle_system(const Scene& scene,
                                                      const ParticleSystemOptions& options) {
   check_scene(scene);
+  if (options.threads > ParticleSystemOptions::max_threads)
+    throw UsageError("threads must be at most " +
+                     std::to_string(ParticleSystemOptions::max_threads) + ", not " +
+                     std::to_string(options.threads));
   if (scene.dimension == 2) return std::make_unique<ParticleSystemD<2>>(scene, options);
   return std::make_unique<ParticleSystemD<3>>(scene, options);
 }

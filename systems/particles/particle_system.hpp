@@ -32,16 +32,27 @@ enum class ContactSearch { grid, brute_force };  // grid: broad_phase.hpp's Hier
 
 struct ParticleSystemOptions {
   ContactSearch contact_search = ContactSearch::grid;
+  // Threads for the derivative's gravity and spring loops; 0: the machine's
+  // cores.  Scenes below parallel_minimum free particles run on one thread:
+  // on a 32 x 32 cloth (1022) an evaluation takes some 25 us; two threads
+  // made it 1.27x faster alone, and rk4 on it no faster (stiff_scale_benchmark).  Any count gives
+  // the same bits: each spring's force is computed once, and each particle adds its springs' forces
+  // in the order of one thread.
+  unsigned threads = 0;
+  static constexpr std::size_t parallel_minimum = 2048;
+  static constexpr unsigned max_threads = 256;  // more is refused (UsageError)
 };
 
 class ParticleSystem : public OdeSystem {
  public:
-  int space_dimension() const { return space_dimension_; }  // D
+  int space_dimension() const { return space_dimension_; }        // D
   std::size_t particle_count() const { return particle_count_; }  // pinned included
   std::size_t free_particle_count() const { return free_count_; }
   std::size_t dimension() const final { return 2 * space_dimension_ * free_count_; }
   std::size_t second_order_size() const final { return space_dimension_ * free_count_; }
-  std::size_t position_block_size() const final { return static_cast<std::size_t>(space_dimension_); }
+  std::size_t position_block_size() const final {
+    return static_cast<std::size_t>(space_dimension_);
+  }
   bool has_sparse_jacobian() const final { return true; }
 
   // The effects that take part in the derivative, in the order they run.
@@ -68,12 +79,16 @@ class ParticleSystem : public OdeSystem {
   // A run beyond it is diverged (SolveOptions::largest_magnitude), so no
   // frame ever holds an infinite energy.
   double largest_finite_magnitude() const { return largest_finite_magnitude_; }
+  // The threads the derivative's loops run on (1 below parallel_minimum particles)
+  virtual unsigned threads() const = 0;
   // Linear momentum sum m_a v_a of the free particles (kg m/s; third entry 0 in 2D).
   virtual Eigen::Vector3d momentum(std::span<const double> y) const = 0;
 
  protected:
   ParticleSystem(int space_dimension, std::size_t particle_count, std::size_t free_count)
-      : space_dimension_(space_dimension), particle_count_(particle_count), free_count_(free_count) {}
+      : space_dimension_(space_dimension),
+        particle_count_(particle_count),
+        free_count_(free_count) {}
   double largest_finite_magnitude_ = 0.0;  // set by the derived system
 
  private:

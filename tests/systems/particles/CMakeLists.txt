@@ -9,6 +9,7 @@ stepwise_add_test_program(test_particles
     scene_reader_test.cpp
     toml_guard_test.cpp
     generators_test.cpp
+    threads_test.cpp
     simulate_test.cpp
     ../../experiments/run_stepwise.cpp  # running `stepwise` as a child (shared with test_cli)
   LIBRARIES stepwise::particles stepwise::integrators stepwise::experiments)
