@@ -207,36 +207,50 @@ class SpringEffect final : public Effect<D> {
 
   // For each particle, its pair springs in index order (2 s, or 2 s + 1 where
   // it is b, which takes -f_a), then its anchored springs in index order: the
-  // order in which the one-thread loop above adds to it.
+  // order in which the one-thread loop above adds to it.  And the springs
+  // each particle owns (it is their a), whose f_a the thread of that
+  // particle computes: its sums then read mostly forces of its own.
   void index_incidence(std::size_t free_count) {
-    pair_start_.assign(free_count + 1, 0);
-    anchored_start_.assign(free_count + 1, 0);
-    for (const PairSpring& s : pairs_) ++pair_start_[s.a + 1], ++pair_start_[s.b + 1];
-    for (const AnchoredSpring& s : anchored_) ++anchored_start_[s.a + 1];
-    for (std::size_t p = 0; p < free_count; ++p) {
-      pair_start_[p + 1] += pair_start_[p];
-      anchored_start_[p + 1] += anchored_start_[p];
-    }
-    pair_of_.resize(pair_start_.back());
-    anchored_of_.resize(anchored_start_.back());
-    std::vector<std::uint32_t> next(pair_start_.begin(), pair_start_.end() - 1);
-    for (std::uint32_t s = 0; s < pairs_.size(); ++s) {
-      pair_of_[next[pairs_[s].a]++] = 2 * s;
-      pair_of_[next[pairs_[s].b]++] = 2 * s + 1;
-    }
-    next.assign(anchored_start_.begin(), anchored_start_.end() - 1);
-    for (std::uint32_t s = 0; s < anchored_.size(); ++s) anchored_of_[next[anchored_[s].a]++] = s;
+    const auto count_into = [&](std::vector<std::uint32_t>& start, auto&& particles_of) {
+      start.assign(free_count + 1, 0);
+      particles_of([&](std::uint32_t p, std::uint32_t) { ++start[p + 1]; });
+      for (std::size_t p = 0; p < free_count; ++p) start[p + 1] += start[p];
+    };
+    const auto fill = [&](const std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& of,
+                          auto&& particles_of) {
+      of.resize(start.back());
+      std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+      particles_of([&](std::uint32_t p, std::uint32_t entry) { of[next[p]++] = entry; });
+    };
+    const auto pair_ends = [&](auto&& add) {
+      for (std::uint32_t s = 0; s < pairs_.size(); ++s)
+        add(pairs_[s].a, 2 * s), add(pairs_[s].b, 2 * s + 1);
+    };
+    const auto owners = [&](auto&& add) {
+      for (std::uint32_t s = 0; s < pairs_.size(); ++s) add(pairs_[s].a, s);
+    };
+    const auto anchors = [&](auto&& add) {
+      for (std::uint32_t s = 0; s < anchored_.size(); ++s) add(anchored_[s].a, s);
+    };
+    count_into(pair_start_, pair_ends);
+    fill(pair_start_, pair_of_, pair_ends);
+    count_into(owned_start_, owners);
+    fill(owned_start_, owned_, owners);
+    count_into(anchored_start_, anchors);
+    fill(anchored_start_, anchored_of_, anchors);
     pair_forces_.resize(D, static_cast<Eigen::Index>(pairs_.size()));
   }
 
-  // The same sums on the team: each pair spring's f_a once, then each
-  // particle's sum in its one-thread order
+  // The same sums on the team: each pair spring's f_a once, by its a's
+  // thread, then each particle's sum in its one-thread order
   void add_forces_by_particle(const ConstPointsView<D>& x, const ConstPointsView<D>& v,
                               PointsView<D>& f) const {
-    team_->run(pairs_.size(), [&](std::size_t begin, std::size_t end) {
-      for (std::size_t s = begin; s < end; ++s) pair_forces_.col(s) = pair_force(pairs_[s], x, v);
+    const std::size_t particles = pair_start_.size() - 1;
+    team_->run(particles, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = owned_start_[begin]; k < owned_start_[end]; ++k)
+        pair_forces_.col(owned_[k]) = pair_force(pairs_[owned_[k]], x, v);
     });
-    team_->run(pair_start_.size() - 1, [&](std::size_t begin, std::size_t end) {
+    team_->run(particles, [&](std::size_t begin, std::size_t end) {
       for (std::size_t p = begin; p < end; ++p) {
         Vec<D> f_p = f.col(p);
         for (std::size_t k = pair_start_[p]; k < pair_start_[p + 1]; ++k) {
@@ -257,7 +271,8 @@ class SpringEffect final : public Effect<D> {
   std::vector<AnchoredSpring> anchored_;
   ThreadTeam* team_;
   // With a team: the incidence above and the pair forces f_a, D x pairs
-  std::vector<std::uint32_t> pair_start_, pair_of_, anchored_start_, anchored_of_;
+  std::vector<std::uint32_t> pair_start_, pair_of_, owned_start_, owned_, anchored_start_,
+      anchored_of_;
   mutable Eigen::Matrix<double, D, Eigen::Dynamic> pair_forces_;
 };
 
