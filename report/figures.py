@@ -9,6 +9,7 @@ import figures_scenes
 import figures_solve
 import figures_stability
 import figures_step_limit
+import figures_stiffness_sweep
 import figures_work_precision
 
 # In the order of the report's page
@@ -22,6 +23,7 @@ FIGURES = {
     "simulate": figures_scenes.figures,
     "solve": figures_solve.figures,
     "method-lab": figures_method_lab.figures,
+    "stiffness-sweep": figures_stiffness_sweep.figures,
 }
 
 

@@ -16,6 +16,7 @@ KINDS = {
     "simulate": [("summary.json",), ("energy.csv",), ("trajectory.csv",)],
     "solve": [("summary.json",), ("final_state.csv",)],
     "method-lab": [("method_lab.json",)],
+    "stiffness-sweep": [("stiffness_sweep.csv",)],
 }
 SCENE_RUNS = "scene-runs"
 

@@ -16,7 +16,8 @@ target_link_libraries(reference_benchmark
 target_include_directories(reference_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 
 # The linear algebra of stiff solvers as scenes grow (hard-cases issue).
-add_executable(stiff_scale_benchmark stiff_scale_benchmark.cpp)
+add_executable(stiff_scale_benchmark stiff_scale_benchmark.cpp stiffness_sweep.cpp)
 target_link_libraries(stiff_scale_benchmark
-  PRIVATE stepwise::particles stepwise::integrators benchmark::benchmark stepwise::warnings)
+  PRIVATE stepwise::particles stepwise::integrators stepwise::experiments benchmark::benchmark
+          stepwise::warnings)
 target_include_directories(stiff_scale_benchmark PRIVATE ${PROJECT_SOURCE_DIR})

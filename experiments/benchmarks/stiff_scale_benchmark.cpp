@@ -16,7 +16,13 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstring>
+#include <fstream>
+#include <iostream>
+
+#include "experiments/output/output_files.hpp"
 #include "integrators/registry.hpp"
+#include "stiffness_sweep.hpp"
 #include "systems/particles/generators.hpp"
 #include "systems/particles/particle_system.hpp"
 
@@ -25,28 +31,9 @@ using namespace stepwise::particles;
 
 namespace {
 
-// The stiff cloth of experiments/scenes/stiff_cloth.toml, N x N
-Scene stiff_cloth(std::size_t N) {
-  Scene scene;
-  scene.name = "stiff cloth";
-  scene.dimension = 3;
-  scene.gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
-  ClothSpec cloth;
-  cloth.rows = cloth.columns = N;
-  cloth.edge_u = Eigen::Vector3d::UnitX();
-  cloth.edge_v = Eigen::Vector3d::UnitZ();
-  cloth.mass = 0.01;
-  cloth.k = 5e4;
-  cloth.k_shear = 2e4;
-  cloth.c = 0.5;
-  cloth.pinned = {{0, 0}, {0, N - 1}};
-  add_cloth(scene, cloth);
-  return scene;
-}
-
 void solve(benchmark::State& state, const std::string& method, const SolveOptions& options,
            std::size_t N, double T, unsigned threads = 1) {
-  const auto system = make_particle_system(stiff_cloth(N), {.threads = threads});
+  const auto system = make_particle_system(benchmarks::stiff_cloth(N, 5e4), {.threads = threads});
   std::vector<double> y0(system->dimension()), y(system->dimension());
   system->initial_state(y0);
   auto integrator = make_method(method);
@@ -62,6 +49,10 @@ void solve(benchmark::State& state, const std::string& method, const SolveOption
   state.counters["threads"] = static_cast<double>(system->threads());
   state.counters["steps"] = static_cast<double>(last.steps);
   state.counters["rhs_evals"] = static_cast<double>(last.rhs_evals);
+  // Seconds per step
+  state.counters["per_step"] = benchmark::Counter(
+      static_cast<double>(last.steps),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["setups"] = static_cast<double>(last.linear_solver_setups);
   state.counters["solves"] = static_cast<double>(last.linear_solves);
   // "analytic (BiCGSTAB, multigrid, velocity system: 279 iterations)"
@@ -99,12 +90,13 @@ void BM_implicit_stiff_cloth(benchmark::State& state, const char* method, const 
       ->Arg(32)                                                                           \
       ->Arg(64)                                                                           \
       ->Unit(benchmark::kMillisecond)
-STIFF_CLOTH_CASE(backward_euler_multigrid, "backward-euler", "iterative", "multigrid");
+STIFF_CLOTH_CASE(backward_euler_multigrid, "backward-euler", "iterative", "multigrid")->Arg(128);
 STIFF_CLOTH_CASE(backward_euler_jacobi, "backward-euler", "iterative", "jacobi");
-STIFF_CLOTH_CASE(backward_euler_sparse_lu, "backward-euler", "sparse", "");
-STIFF_CLOTH_CASE(linearized_multigrid, "linearized-backward-euler", "iterative", "multigrid");
+STIFF_CLOTH_CASE(backward_euler_sparse_lu, "backward-euler", "sparse", "")->Arg(128);
+STIFF_CLOTH_CASE(linearized_multigrid, "linearized-backward-euler", "iterative", "multigrid")
+    ->Arg(128);
 STIFF_CLOTH_CASE(linearized_jacobi, "linearized-backward-euler", "iterative", "jacobi");
-STIFF_CLOTH_CASE(linearized_sparse_lu, "linearized-backward-euler", "sparse", "");
+STIFF_CLOTH_CASE(linearized_sparse_lu, "linearized-backward-euler", "sparse", "")->Arg(128);
 
 // The 32 x 32 scene as shipped: 2 s of linearized backward Euler at dt = 1e-2.
 // Once the cloth swings, compressed springs make the velocity system
@@ -140,6 +132,67 @@ BENCHMARK(BM_rk4_stiff_cloth_threads)
     ->Args({128, 2})
     ->Unit(benchmark::kMillisecond);
 
+// The stiffness sweep and the step profile (stiffness_sweep.hpp), printed,
+// and its table as CSV when asked
+void run_sweep(const std::string& folder) {
+  std::cout << "Stiffness sweep: the 32 x 32 stiff cloth over 0.2 s (explicit methods at the "
+               "largest stable step of dt = 1e-2 / 2^j; implicit ones at 1e-2)\n";
+  const benchmarks::SweepSettings settings;
+  const std::vector<benchmarks::SweepRow> rows =
+      benchmarks::run_stiffness_sweep(settings, std::cout);
+  for (const bool stable : {true, false}) {
+    const double k = benchmarks::crossover_stiffness(rows, stable);
+    std::cout << "crossover" << (stable ? "" : " (its run may gain energy)")
+              << ": linearized backward Euler at dt 1e-2" << (stable ? ", stable," : "")
+              << " beats every stable explicit run "
+              << (k > 0.0 ? "from k = " + benchmarks::shortest(k) + " N/m" : "at no k of the sweep")
+              << "\n";
+  }
+  if (!folder.empty()) {
+    benchmarks::write_sweep(rows, settings, folder);
+    std::cout << "wrote " << folder << "/stiffness_sweep.csv (stepwise plot " << folder << ")\n";
+  }
+  for (const std::size_t N : {32, 64}) {
+    const benchmarks::StepProfile p = benchmarks::profile_linearized_step(N, 5e6, 5e-3);
+    const double parts = p.derivative + p.jacobian + p.factor + p.solve;
+    std::cout << "one linearized backward Euler step, " << N << " x " << N
+              << " cloth, k 5e6, dt 5e-3: " << p.whole << " ms; f " << p.derivative << " ms, J "
+              << p.jacobian << " ms, assembly + LU " << p.factor << " ms, solve " << p.solve
+              << " ms, the rest (the first step's ordering of the unknowns shared over ten, "
+                 "the step's vectors) "
+              << p.whole - parts << " ms\n";
+  }
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+// Google Benchmark's flags, and ours: --sweep_only (no Google benchmarks),
+// --no_sweep, --sweep_out=DIR (the sweep's table, for `stepwise plot DIR`)
+int main(int argc, char** argv) {
+  set_command_line(argc, argv);
+  bool sweep = true, only_sweep = false;
+  std::string sweep_out;
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--no_sweep") == 0)
+      sweep = false;
+    else if (std::strcmp(argv[i], "--sweep_only") == 0)
+      only_sweep = true;
+    else if (std::strncmp(argv[i], "--sweep_out=", 12) == 0)
+      sweep_out = argv[i] + 12;
+    else
+      argv[kept++] = argv[i];
+  }
+  argc = kept;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  try {
+    if (sweep || only_sweep) run_sweep(sweep_out);
+  } catch (const std::exception& e) {
+    std::cerr << "stiff_scale_benchmark: " << e.what() << "\n";
+    return 1;
+  }
+  if (!only_sweep) benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -43,6 +43,32 @@ damping = 0.02
 pinned = [[0, 0], [0, 7]]
 """
 
+# The stiffness sweep is a benchmark of minutes (stiff_scale_benchmark
+# --sweep_out=DIR), so its fixture is one run's table as measured
+SWEEP_CSV = """k,method,dt,steps,wall_seconds,stable,instability
+50000,symplectic-euler,0.00031250000000000001,640,0.023782781999999999,true,""
+50000,verlet,0.00031250000000000001,640,0.024586136000000001,true,""
+50000,rk4,0.00031250000000000001,640,0.080514875,true,""
+50000,linearized-backward-euler,0.01,20,0.39969431700000002,true,""
+50000,backward-euler,0.01,20,1.22127144,true,""
+500000,symplectic-euler,7.8125000000000002e-05,2560,0.096480018000000001,true,""
+500000,verlet,7.8125000000000002e-05,2560,0.098668693000000002,true,""
+500000,rk4,0.00015625,1280,0.161798358,true,""
+500000,linearized-backward-euler,0.01,20,0.48375709700000002,false,"energy grew"
+500000,backward-euler,0.01,20,3.2999494880000002,true,""
+5000000,symplectic-euler,1.953125e-05,10240,0.381665898,true,""
+5000000,verlet,1.953125e-05,10240,0.53857523699999998,true,""
+5000000,rk4,3.9062500000000001e-05,5120,0.64259236099999995,true,""
+5000000,linearized-backward-euler,0.01,20,0.43436502599999999,false,"energy grew"
+5000000,backward-euler,0.01,20,14.615125087999999,true,""
+50000000,symplectic-euler,9.7656250000000002e-06,20480,0.79687464399999997,true,""
+50000000,verlet,9.7656250000000002e-06,20480,0.842541875,true,""
+50000000,rk4,9.7656250000000002e-06,20480,2.5366821939999999,true,""
+50000000,linearized-backward-euler,0.01,20,0.60974539500000002,false,"energy grew"
+50000000,backward-euler,0.01,20,34.682916358,true,""
+"""
+SWEEP_JSON = '{\n  "experiment": "stiffness_sweep",\n  "command": "build/release/experiments/benchmarks/stiff_scale_benchmark --sweep_out=DIR",\n  "version": "0.2.0",\n  "date": "2026-12-16T16:23:58Z",\n  "parameters": {\n    "criterion": "stable: the run neither diverges nor fails and its total energy stays below E(0) + 10 S(0) (step_limit.hpp)",\n    "explicit_dt": "the largest stable of 1e-2 / 2^j, j = 0 ... 16",\n    "implicit_dt": "0.01",\n    "repeats": "3",\n    "scene": "the stiff cloth, 32 x 32, 10 g particles, shear 0.4 k",\n    "until": "0.2"\n  },\n  "results": {\n    "crossover_k": "0",\n    "crossover_k_unstable_allowed": "5e+07"\n  }\n}'
+
 
 def compact(text):
     """A CSV field to 7 significant digits where it is a number with more."""
@@ -152,6 +178,11 @@ def main():
              "euler,symplectic-euler,rk4", "--until", "0.1", "--out", at("step-limit"))
     stepwise("solve", "--problem", "oscillator", "--method", "rk4", "--dt", "0.01",
              "--frame-dt", "0.25", "--out", at("solve-oscillator"))
+    os.makedirs(at("stiffness-sweep"))
+    with open(at("stiffness-sweep", "stiffness_sweep.csv"), "w") as f:
+        f.write(SWEEP_CSV)
+    with open(at("stiffness-sweep", "stiffness_sweep.json"), "w") as f:
+        f.write(SWEEP_JSON + "\n")
     tidy(out, [out, source])
     print(f"make_fixtures: wrote {out}")
     return 0

@@ -25,7 +25,7 @@ PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.execu
 FIXTURE_KINDS = ["convergence-global", "convergence-local", "amplification", "instability",
                  "region", "work-precision", "step-limit", "energy", "snapshots-bouncing-balls",
                  "snapshots-energy-cloth", "motion-spring", "motion-stiff chain", "solution",
-                 "phase", "method-lab"]
+                 "phase", "method-lab", "stiffness-sweep"]
 
 
 class Checks:
