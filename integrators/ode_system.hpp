@@ -102,7 +102,8 @@ class OdeSystem {
   // thread that computes those entries' slopes, so a method's stage sums
   // stay in that thread's cache.  body must treat each entry alone (a sum
   // over the state is not element-wise); then any split gives the same bits.
-  // The default is one piece on the caller.
+  // body must not throw, nor call back into the system.  The default is one
+  // piece on the caller.
   template <class Body>
   void for_each_part(const Body& body) const {
     run_parts(&body, [](const void* b, std::size_t begin, std::size_t end) {

@@ -24,10 +24,13 @@ def _draw(folders, title):
     for (method, runs), look in zip(groups.items(), looks(list(groups))):
         k = [number(r["k"]) for r in runs]
         wall = [number(r["wall_seconds"]) for r in runs]
-        stable = [r["stable"] == "true" for r in runs]
+        stable = [r.get("stable", "true") == "true" for r in runs]
         dts = sorted({number(r["dt"]) for r in runs})
-        step = f"dt {dts[0]:g}" if len(dts) == 1 else "largest stable dt"
-        unstable = "" if all(stable) else ", hollow: energy grew"
+        explicit = len(runs) > 1 and len(dts) > 1
+        step = "largest stable dt" if explicit else f"dt {dts[0]:g}"
+        reasons = sorted({r.get("instability", "") or "unstable" for r, ok in zip(runs, stable)
+                          if not ok})
+        unstable = f", hollow: {', '.join(reasons)}" if reasons else ""
         ax.plot(k, wall, color=look["color"], linestyle=look["linestyle"],
                 label=f"{method} ({step}{unstable})")
         for x, y, ok in zip(k, wall, stable):
@@ -36,12 +39,12 @@ def _draw(folders, title):
     ax.set_xlabel("spring stiffness k (N/m)")
     ax.set_ylabel("wall time (s)")
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0, fontsize=11)
-    until = parameters.get("until", "?").rstrip("0").rstrip(".")
+    until = f"{number(parameters['until']):g}" if "until" in parameters else "?"
     scene = parameters.get("scene", "the stiff cloth")
     ax.set_title(title or f"Wall time against stiffness, {until} s of motion")
     caption = (f"Wall time of {until} s of motion on {scene}, against the spring stiffness: "
                "explicit methods at the largest stable step of dt = 1e-2 / 2^j, implicit ones "
-               "at one large dt; hollow markers are runs that gained energy.")
+               "at one large dt; hollow markers are runs the stability measure did not pass.")
     return (fig, title or "Wall time against stiffness", caption,
             [os.path.relpath(os.path.join(folder, "stiffness_sweep.csv"))],
             provenance(folder, "stiffness_sweep"))

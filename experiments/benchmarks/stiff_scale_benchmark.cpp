@@ -158,8 +158,8 @@ void run_sweep(const std::string& folder) {
     std::cout << "one linearized backward Euler step, " << N << " x " << N
               << " cloth, k 5e6, dt 5e-3: " << p.whole << " ms; f " << p.derivative << " ms, J "
               << p.jacobian << " ms, assembly + LU " << p.factor << " ms, solve " << p.solve
-              << " ms, the rest (the first step's ordering of the unknowns shared over ten, "
-                 "the step's vectors) "
+              << " ms, the rest (not broken down: the first step's ordering of the unknowns "
+                 "shared over ten, the method's setup, the step's vectors) "
               << p.whole - parts << " ms\n";
   }
 }

@@ -42,6 +42,16 @@ std::string shortest(double x) {
 
 namespace {
 
+// A quote inside a quoted CSV field is doubled (RFC 4180)
+std::string csv_quoted(const std::string& text) {
+  std::string quoted;
+  for (const char c : text) {
+    quoted += c;
+    if (c == '"') quoted += '"';
+  }
+  return quoted;
+}
+
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
@@ -85,11 +95,13 @@ std::vector<SweepRow> run_stiffness_sweep(const SweepSettings& settings, std::os
     std::vector<double> y0(system->dimension());
     system->initial_state(y0);
     for (const std::string& method : settings.explicit_methods) {
-      // Down the ladder to the first stable step
+      // Down the ladder to the first stable step (else its last, unstable)
       double dt = settings.implicit_dt;
-      std::string why;
-      for (int j = 0; j <= 16; ++j, dt *= 0.5)
-        if ((why = instability(*system, y0, method, dt, settings.until)).empty()) break;
+      std::string why = instability(*system, y0, method, dt, settings.until);
+      for (int j = 1; j <= 16 && !why.empty(); ++j) {
+        dt *= 0.5;
+        why = instability(*system, y0, method, dt, settings.until);
+      }
       SweepRow row = timed_run(*system, y0, method, dt, settings.until, settings.repeats);
       row.k = k;
       row.instability = why;
@@ -139,7 +151,8 @@ void write_sweep(const std::vector<SweepRow>& rows, const SweepSettings& setting
   out << "k,method,dt,steps,wall_seconds,stable,instability\n";
   for (const SweepRow& r : rows)
     out << r.k << ',' << r.method << ',' << r.dt << ',' << r.steps << ',' << r.wall_seconds << ','
-        << (r.instability.empty() ? "true" : "false") << ",\"" << r.instability << "\"\n";
+        << (r.instability.empty() ? "true" : "false") << ",\"" << csv_quoted(r.instability)
+        << "\"\n";
   Provenance provenance{"stiffness_sweep", command_line(), {}, {}};
   provenance.parameters = {
       {"scene", "the stiff cloth, " + std::to_string(settings.cloth) + " x " +

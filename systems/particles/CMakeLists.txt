@@ -13,3 +13,6 @@ add_library(stepwise::particles ALIAS stepwise_particles)
 target_link_libraries(stepwise_particles
   PUBLIC stepwise::ode_system Eigen3::Eigen Threads::Threads
   PRIVATE stepwise::system_support tomlplusplus::tomlplusplus $<BUILD_INTERFACE:stepwise::warnings>)
+# The threaded spring sums keep the bits of one thread only if no compiler
+# fuses a product into an add (FMA) on one path and not the other
+target_compile_options(stepwise_particles PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)

@@ -1,5 +1,7 @@
 #include "thread_team.hpp"
 
+#include <exception>
+
 namespace stepwise::particles {
 namespace {
 
@@ -26,17 +28,25 @@ unsigned hardware_threads() {
 
 ThreadTeam::ThreadTeam(unsigned threads) {
 #ifndef __EMSCRIPTEN__
-  for (unsigned i = 1; i < threads; ++i) workers_.emplace_back([this, i] { work(i); });
+  try {
+    for (unsigned i = 1; i < threads; ++i) workers_.emplace_back([this, i] { work(i); });
+  } catch (...) {  // a thread that could not start: stop and join the others
+    stop_workers();
+    throw;
+  }
 #else
   (void)threads;
 #endif
 }
 
-ThreadTeam::~ThreadTeam() {
+ThreadTeam::~ThreadTeam() { stop_workers(); }
+
+void ThreadTeam::stop_workers() {
   stop_.store(true, std::memory_order_relaxed);
   generation_.fetch_add(1, std::memory_order_release);
   generation_.notify_all();
   for (std::thread& worker : workers_) worker.join();
+  workers_.clear();
 }
 
 void ThreadTeam::dispatch(std::size_t n, const void* task, Trampoline call) {
@@ -46,7 +56,14 @@ void ThreadTeam::dispatch(std::size_t n, const void* task, Trampoline call) {
   pending_.store(static_cast<unsigned>(workers_.size()), std::memory_order_relaxed);
   generation_.fetch_add(1, std::memory_order_release);  // publishes task_, call_, n_
   generation_.notify_all();
-  call(task, 0, chunk_begin(n, size(), 1));
+  // The caller's chunk; should it throw, the workers still finish theirs
+  // (they use *task, on the caller's stack) before the exception leaves
+  std::exception_ptr thrown;
+  try {
+    call(task, 0, chunk_begin(n, size(), 1));
+  } catch (...) {
+    thrown = std::current_exception();
+  }
   for (int spin = 0; pending_.load(std::memory_order_acquire) != 0; ++spin) {
     if (spin < spin_limit) {
       pause();
@@ -55,6 +72,7 @@ void ThreadTeam::dispatch(std::size_t n, const void* task, Trampoline call) {
       if (left != 0) pending_.wait(left, std::memory_order_acquire);
     }
   }
+  if (thrown) std::rethrow_exception(thrown);
 }
 
 void ThreadTeam::work(unsigned index) {

@@ -5,8 +5,9 @@
 // every chunk is done.  The workers spin briefly for the next loop (a
 // derivative evaluation follows the integrator's few vector operations), then
 // sleep on an atomic wait, so an idle team costs no core.  A task must not
-// throw.  With one thread (or without thread support, as under Emscripten)
-// run() is a plain call of task(0, n).
+// throw on a worker (that ends the program); on the caller its exception
+// leaves run() once the workers are done.  With one thread (or without thread support, as under
+// Emscripten) run() is a plain call of task(0, n).
 
 #include <atomic>
 #include <cstddef>
@@ -46,6 +47,7 @@ class ThreadTeam {
   using Trampoline = void (*)(const void*, std::size_t, std::size_t);
   void dispatch(std::size_t n, const void* task, Trampoline call);
   void work(unsigned index);
+  void stop_workers();
 
   std::vector<std::thread> workers_;
   std::atomic<std::uint64_t> generation_{0};  // one more per loop; workers wait on it

@@ -4,6 +4,7 @@
 // depend on how the state is split (OdeSystem::for_each_part).
 #include <catch2/catch.hpp>
 #include <numeric>
+#include <stdexcept>
 
 #include "integrators/registry.hpp"
 #include "integrators/usage_error.hpp"
@@ -62,6 +63,24 @@ TEST_CASE("a thread team covers [0, n) once in contiguous chunks, chunk 0 on the
       CHECK(on_caller.load() == 50);  // exactly one chunk per run on the caller
     }
   }
+}
+
+TEST_CASE(
+    "an exception in the caller's chunk leaves run() after the workers' chunks, and the "
+    "team runs on",
+    "[unit][particles][threads]") {
+  ThreadTeam team(3);
+  std::vector<int> hits(300, 0);
+  const auto count_then_throw_on_chunk_0 = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) ++hits[i];
+    if (begin == 0) throw std::runtime_error("chunk 0");
+  };
+  CHECK_THROWS_AS(team.run(hits.size(), count_then_throw_on_chunk_0), std::runtime_error);
+  for (const int h : hits) CHECK(h == 1);  // every chunk ran, none is running
+  team.run(hits.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) ++hits[i];
+  });
+  for (const int h : hits) CHECK(h == 2);
 }
 
 TEST_CASE("the derivative on 2, 3 and 4 threads has the bits of 1 thread",
