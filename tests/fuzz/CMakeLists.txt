@@ -15,6 +15,7 @@ add_executable(fuzz_scene_reader
   ${particles}/scene.cpp
   ${particles}/generators.cpp
   ${particles}/particle_system.cpp
+  ${particles}/thread_team.cpp
   ${PROJECT_SOURCE_DIR}/systems/nearest_name.cpp
 )
 target_include_directories(fuzz_scene_reader PRIVATE ${PROJECT_SOURCE_DIR})
@@ -23,7 +24,7 @@ set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 target_compile_options(fuzz_scene_reader PRIVATE ${fuzz_flags} -fno-omit-frame-pointer -g)
 target_link_options(fuzz_scene_reader PRIVATE ${fuzz_flags})
 target_link_libraries(fuzz_scene_reader PRIVATE stepwise::ode_system Eigen3::Eigen
-                      stepwise::warnings)
+                      Threads::Threads stepwise::warnings)
 
 # The ODE-file reader: its sources and toml++ instrumented, muparser (a
 # Debian shared library) not.

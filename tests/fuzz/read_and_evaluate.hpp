@@ -30,8 +30,11 @@ inline bool read_and_evaluate(std::string_view text) {
     return false;
   }
   if (scene.particles.size() > max_evaluated_particles) return true;
-  // The reader has checked the scene, so building it must not throw
-  const std::unique_ptr<ParticleSystem> system = make_particle_system(scene);
+  // The reader has checked the scene, so building it must not throw.  One
+  // thread: the threaded sums are tested for their bits elsewhere
+  // (threads_test.cpp), and their coverage would draw the fuzzer to large
+  // scenes, each evaluated slowly.
+  const std::unique_ptr<ParticleSystem> system = make_particle_system(scene, {.threads = 1});
   std::vector<double> y(system->dimension()), dydt(system->dimension());
   system->initial_state(y);
   system->derivative(0.0, y, dydt);
