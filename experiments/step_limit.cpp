@@ -118,11 +118,13 @@ double predicted_step_limit(const std::string& method, std::complex<double> lamb
 }
 
 std::string instability(const particles::ParticleSystem& system, std::span<const double> y0,
-                        const std::string& method, double dt, double until) {
+                        const std::string& method, double dt, double until,
+                        const std::map<std::string, std::string>& settings) {
   const double E0 = system.energy(y0).total();
   const double ceiling = E0 + 10.0 * std::max(1e-9, system.energy_scale(y0));
   SolveOptions options;
   options.dt = dt;
+  options.settings = settings;
   options.largest_magnitude = system.largest_finite_magnitude();
   options.output_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(until / dt / 1000));
   double highest = E0;

@@ -32,6 +32,7 @@
 
 #include <complex>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -68,10 +69,12 @@ double modal_spectral_radius(const std::string& method, double omega, double zet
 // The predicted limit of a method for one mode lambda.
 double predicted_step_limit(const std::string& method, std::complex<double> lambda);
 
-// Whether a run of `method` at step dt over [0, until] from y0 is stable by
-// the measure above; "" if it is, else how it was not.
+// Whether a run of `method` (with its `settings`) at step dt over
+// [0, until] from y0 is stable by the measure above; "" if it is, else how
+// it was not.
 std::string instability(const particles::ParticleSystem& system, std::span<const double> y0,
-                        const std::string& method, double dt, double until);
+                        const std::string& method, double dt, double until,
+                        const std::map<std::string, std::string>& settings = {});
 
 // Predicts and measures on the scene's `system` from y0.
 StepLimitResult run_step_limit(const particles::ParticleSystem& system, std::span<const double> y0,

@@ -11,11 +11,11 @@
 
 namespace stepwise {
 
-// The settings an ImplicitStage takes (its linear solver, preconditioner and
-// memory), and Newton's tolerances where it iterates.
+// The settings an ImplicitStage takes (its linear solver, preconditioner,
+// Jacobian form and memory), and Newton's tolerances where it iterates.
 inline std::vector<std::string> implicit_stage_settings(bool newton) {
   std::vector<std::string> settings{"linear_solver", "preconditioner", "linear_rtol",
-                                    "memory_limit"};
+                                    "jacobian", "memory_limit"};
   if (newton) settings.insert(settings.end(), {"newton_rtol", "newton_atol"});
   return settings;
 }

@@ -87,6 +87,22 @@ class OdeSystem {
     evaluate_sparse_jacobian(t, y, J);
   }
 
+  // A definite form W of the sparse Jacobian, for the implicit methods'
+  // setting jacobian = definite: W has J's pattern, and on a second-order
+  // system its velocity system I - c Wv - c^2 Wx is positive definite for
+  // every c > 0, where J's may not be (a particle system drops the terms of
+  // compressed springs and of the dampers' positions, Choi & Ko 2002).
+  // Newton's iterations with W converge to the same steps, more slowly; the
+  // linearized method becomes a W-method, still of order 1.
+  virtual bool has_definite_jacobian() const { return false; }
+  void definite_sparse_jacobian(double t, std::span<const double> y, SparseMatrixCsr& W) const {
+    if (!has_definite_jacobian())
+      throw MissingCapability(name() + " has no definite form of its Jacobian");
+    if (cancel_requested.load(std::memory_order_relaxed)) throw Cancelled();
+    ++counts_.jacobian;
+    evaluate_definite_sparse_jacobian(t, y, W);
+  }
+
   // Second-order structure: y = [x; v] with x' = v, each half of this size.
   // Zero when the system is not of that form.  Symplectic Euler and velocity
   // Verlet need it (see second_order_view.hpp).
@@ -131,6 +147,8 @@ class OdeSystem {
   }
   virtual void evaluate_sparse_jacobian(double /*t*/, std::span<const double> /*y*/,
                                         SparseMatrixCsr& /*J*/) const {}
+  virtual void evaluate_definite_sparse_jacobian(double /*t*/, std::span<const double> /*y*/,
+                                                 SparseMatrixCsr& /*W*/) const {}
 
  private:
   mutable EvaluationCounts counts_;

@@ -140,14 +140,16 @@ void run_sweep(const std::string& folder) {
   const benchmarks::SweepSettings settings;
   const std::vector<benchmarks::SweepRow> rows =
       benchmarks::run_stiffness_sweep(settings, std::cout);
-  for (const bool stable : {true, false}) {
-    const double k = benchmarks::crossover_stiffness(rows, stable);
-    std::cout << "crossover" << (stable ? "" : " (its run may gain energy)")
-              << ": linearized backward Euler at dt 1e-2" << (stable ? ", stable," : "")
-              << " beats every stable explicit run "
+  const auto print_crossover = [&](const std::string& method, bool stable) {
+    const double k = benchmarks::crossover_stiffness(rows, stable, method);
+    std::cout << "crossover" << (stable ? "" : " (its run may gain energy)") << ": " << method
+              << " at dt 1e-2" << (stable ? ", stable," : "") << " beats every stable explicit run "
               << (k > 0.0 ? "from k = " + benchmarks::shortest(k) + " N/m" : "at no k of the sweep")
               << "\n";
-  }
+  };
+  print_crossover("linearized-backward-euler", true);
+  print_crossover("linearized-backward-euler", false);
+  print_crossover("linearized-backward-euler jacobian=definite", true);
   if (!folder.empty()) {
     benchmarks::write_sweep(rows, settings, folder);
     std::cout << "wrote " << folder << "/stiffness_sweep.csv (stepwise plot " << folder << ")\n";

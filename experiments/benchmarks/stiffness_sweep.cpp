@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <ostream>
 #include <sstream>
 
 #include "experiments/output/output_files.hpp"
+#include "experiments/request.hpp"
 #include "experiments/step_limit.hpp"
 #include "integrators/linear/shifted_linear_solver.hpp"
 #include "integrators/registry.hpp"
@@ -64,6 +66,20 @@ double median(std::vector<double> values) {
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+// A sweep's method: "name" or "name key=value"
+struct NamedRun {
+  std::string name;
+  std::map<std::string, std::string> settings;
+};
+NamedRun parse_run(const std::string& label) {
+  const auto space = label.find(' ');
+  if (space == std::string::npos) return {label, {}};
+  const std::string setting = label.substr(space + 1);
+  const auto equals = setting.find('=');
+  if (equals == std::string::npos) throw UsageError("a sweep run's setting needs key=value: " + label);
+  return {label.substr(0, space), {{setting.substr(0, equals), setting.substr(equals + 1)}}};
+}
+
 // The median wall time of `repeats` runs of method at dt over [0, until]
 SweepRow timed_run(const particles::ParticleSystem& system, const std::vector<double>& y0,
                    const std::string& method, double dt, double until, int repeats) {
@@ -71,12 +87,14 @@ SweepRow timed_run(const particles::ParticleSystem& system, const std::vector<do
   row.method = method;
   row.dt = dt;
   std::vector<double> walls;
+  const NamedRun run = parse_run(method);
   SolveOptions options;
   options.dt = dt;
   options.largest_magnitude = system.largest_finite_magnitude();
+  options.settings = run.settings;
   for (int r = 0; r < repeats; ++r) {
     std::vector<double> y = y0;
-    const auto integrator = make_method(method);
+    const auto integrator = make_method(run.name);
     const Clock::time_point start = Clock::now();
     const SolveResult result = integrator->integrate(system, 0.0, until, y, options);
     walls.push_back(seconds_since(start));
@@ -110,10 +128,12 @@ std::vector<SweepRow> run_stiffness_sweep(const SweepSettings& settings, std::os
       rows.push_back(row);
     }
     for (const std::string& method : settings.implicit_methods) {
-      const int repeats = method == "backward-euler" ? 1 : settings.repeats;
+      const NamedRun run = parse_run(method);
+      const int repeats = run.name == "backward-euler" ? 1 : settings.repeats;
       SweepRow row = timed_run(*system, y0, method, settings.implicit_dt, settings.until, repeats);
       row.k = k;
-      row.instability = instability(*system, y0, method, settings.implicit_dt, settings.until);
+      row.instability =
+          instability(*system, y0, run.name, settings.implicit_dt, settings.until, run.settings);
       progress << "  k " << k << "  " << method << "  dt " << settings.implicit_dt << "  "
                << row.wall_seconds << " s"
                << (row.instability.empty() ? "" : "  (" + row.instability + ")") << std::endl;
@@ -123,7 +143,14 @@ std::vector<SweepRow> run_stiffness_sweep(const SweepSettings& settings, std::os
   return rows;
 }
 
-double crossover_stiffness(const std::vector<SweepRow>& rows, bool require_stable) {
+namespace {
+bool is_explicit(const std::string& label) {
+  return !method_by_name(parse_run(label).name).info.implicit;
+}
+}  // namespace
+
+double crossover_stiffness(const std::vector<SweepRow>& rows, bool require_stable,
+                           const std::string& method) {
   std::vector<double> ks;
   for (const SweepRow& r : rows)
     if (std::find(ks.begin(), ks.end(), r.k) == ks.end()) ks.push_back(r.k);
@@ -133,9 +160,9 @@ double crossover_stiffness(const std::vector<SweepRow>& rows, bool require_stabl
            linearized = fastest_explicit;
     for (const SweepRow& r : rows) {
       if (r.k != k) continue;
-      if (r.method == "linearized-backward-euler" && (r.instability.empty() || !require_stable))
+      if (r.method == method && (r.instability.empty() || !require_stable))
         linearized = r.wall_seconds;
-      else if (r.method != "backward-euler" && r.instability.empty())
+      else if (is_explicit(r.method) && r.instability.empty())
         fastest_explicit = std::min(fastest_explicit, r.wall_seconds);
     }
     if (linearized < fastest_explicit) return k;
@@ -166,7 +193,9 @@ void write_sweep(const std::vector<SweepRow>& rows, const SweepSettings& setting
        "below E(0) + 10 S(0) (step_limit.hpp)"}};
   provenance.results = {
       {"crossover_k", shortest(crossover_stiffness(rows, true))},
-      {"crossover_k_unstable_allowed", shortest(crossover_stiffness(rows, false))}};
+      {"crossover_k_unstable_allowed", shortest(crossover_stiffness(rows, false))},
+      {"crossover_k_definite_jacobian",
+       shortest(crossover_stiffness(rows, true, "linearized-backward-euler jacobian=definite"))}};
   write_provenance(folder, provenance);
   folder.commit();
 }

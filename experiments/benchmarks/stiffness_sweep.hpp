@@ -5,8 +5,9 @@
 //   - each explicit method at its largest stable step of the ladder
 //     dt = 1e-2 / 2^j, j = 0 ... 16 (stable: step_limit.hpp's instability(),
 //     a run that neither diverges nor fails nor gains energy), and
-//   - backward Euler and its linearized form at dt = 1e-2, stable or not
-//     (the measure says which),
+//   - backward Euler and its linearized form at dt = 1e-2, with the exact
+//     Jacobian and its definite form (setting jacobian = definite), stable
+//     or not (the measure says which),
 // each the median of `repeats` runs (backward Euler: one, it is slow).  The
 // crossover is the smallest k at which linearized backward Euler is faster
 // than every stable explicit run, itself stable or (require_stable false)
@@ -40,7 +41,12 @@ struct SweepRow {
 struct SweepSettings {
   std::vector<double> stiffnesses{5e4, 5e5, 5e6, 5e7};
   std::vector<std::string> explicit_methods{"symplectic-euler", "verlet", "rk4"};
-  std::vector<std::string> implicit_methods{"linearized-backward-euler", "backward-euler"};
+  // A name, or a name and one setting.  (Backward Euler with the definite
+  // form converges to the same steps, but its Newton iterations are slower:
+  // 20 s against 1.8 s at k = 5e4, 99 s against 45 s at 5e7, in one run.)
+  std::vector<std::string> implicit_methods{"linearized-backward-euler",
+                                            "linearized-backward-euler jacobian=definite",
+                                            "backward-euler"};
   std::size_t cloth = 32;
   double until = 0.2, implicit_dt = 1e-2;
   int repeats = 3;
@@ -48,9 +54,11 @@ struct SweepSettings {
 
 std::vector<SweepRow> run_stiffness_sweep(const SweepSettings& settings, std::ostream& progress);
 
-// The smallest k at which linearized backward Euler beats the fastest
-// stable explicit run; 0 if at none.
-double crossover_stiffness(const std::vector<SweepRow>& rows, bool require_stable);
+// The smallest k at which the implicit run `method` (linearized backward
+// Euler with the exact Jacobian unless named) beats the fastest stable
+// explicit run; 0 if at none.
+double crossover_stiffness(const std::vector<SweepRow>& rows, bool require_stable,
+                           const std::string& method = "linearized-backward-euler");
 
 // stiffness_sweep.csv (k,method,dt,steps,wall_seconds,stable,instability)
 // and stiffness_sweep.json (its provenance) into a folder

@@ -1,6 +1,7 @@
 #include "shifted_linear_solver.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,7 @@ namespace stepwise {
 
 struct ShiftedLinearSolver::Dense {
   std::vector<double> J;  // row-major, as the system gives it
+  SparseMatrixCsr W;      // the definite form, before it is scattered into J
   Eigen::MatrixXd A;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   Eigen::VectorXd x;
@@ -39,14 +41,21 @@ struct ShiftedLinearSolver::Sparse {
   std::vector<std::size_t> slot_rows, slot_columns;
   std::size_t slot_half = 0;
   std::vector<Eigen::Index> slot, diagonal_slot;  // slot[k] = -1: entry k is not in M
-  std::vector<std::size_t> pattern_rows, pattern_columns;  // of the last LU analysis
+  std::vector<std::size_t> pattern_rows, pattern_columns;  // of the last analysis
   std::size_t pattern_half = 0;
+  bool lu_analyzed = false, cholesky_analyzed = false;  // for that pattern
+  // The slot of entry (j, i) for each slot of (i, j), -1 where M has none:
+  // M is symmetric when every pair of mirrored values agrees
+  std::vector<Eigen::Index> mirror;
   Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>> lu;
+  Eigen::SimplicialLLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<int>> cholesky;
   JacobiPreconditioner jacobi;
   AlgebraicMultigrid multigrid;
   Bicgstab krylov;
   Eigen::VectorXd r, z;  // M z = r
-  std::uint64_t krylov_iterations = 0, lu_fallbacks = 0, lu_factorizations = 0;
+  // lu_factorizations counts the direct ones, Cholesky's among them
+  std::uint64_t krylov_iterations = 0, lu_fallbacks = 0, lu_factorizations = 0,
+                cholesky_factorizations = 0;
 };
 
 ShiftedLinearSolver::ShiftedLinearSolver() = default;
@@ -84,6 +93,15 @@ void ShiftedLinearSolver::prepare(const OdeSystem& system, const SolveOptions& o
     throw UsageError("preconditioner must be multigrid or jacobi, not '" + preconditioner + "'");
   }
   krylov_tolerance_ = positive_setting(options, "linear_rtol", 1e-12, 1.0);
+  const std::string jacobian = setting(options, "jacobian").value_or("exact");
+  if (jacobian != "exact" && jacobian != "definite")
+    throw UsageError("jacobian must be exact or definite, not '" + jacobian + "'");
+  definite_ = jacobian == "definite";
+  if (definite_ && !system.has_definite_jacobian())
+    throw UsageError(
+        "jacobian = definite needs a system with a definite form of its Jacobian "
+        "(a particle scene), and " +
+        system.name() + " has none");
   factorizations_ = solves_ = 0;
   if (kind_ == Kind::dense) {
     sparse_.reset();
@@ -129,7 +147,16 @@ void ShiftedLinearSolver::factor(const OdeSystem& system, double t, std::span<co
   ++factorizations_;
   if (kind_ == Kind::dense) {
     Dense& d = *dense_;
-    system.jacobian(t, y, d.J);
+    if (definite_) {
+      // The definite form comes sparse only: scatter it
+      system.definite_sparse_jacobian(t, y, d.W);
+      std::fill(d.J.begin(), d.J.end(), 0.0);
+      for (std::size_t r = 0; r < d.W.rows; ++r)
+        for (std::size_t k = d.W.row_start[r]; k < d.W.row_start[r + 1]; ++k)
+          d.J[r * d.W.cols + d.W.column[k]] += d.W.value[k];
+    } else {
+      system.jacobian(t, y, d.J);
+    }
     // A = I - c J
     const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
         J(d.J.data(), n, n);
@@ -141,7 +168,10 @@ void ShiftedLinearSolver::factor(const OdeSystem& system, double t, std::span<co
     return;
   }
   Sparse& s = *sparse_;
-  system.sparse_jacobian(t, y, s.J);
+  if (definite_)
+    system.definite_sparse_jacobian(t, y, s.J);
+  else
+    system.sparse_jacobian(t, y, s.J);
   s.c = c;
   s.half = is_second_order(s.J, system.second_order_size()) ? system.second_order_size() : 0;
   factored_ = Factored::none;
@@ -224,15 +254,70 @@ void ShiftedLinearSolver::assemble(double c) {
   s.slot_half = m;
 }
 
+namespace {
+
+// For each stored entry (i, j) of the column-major M, the slot of (j, i) (-1: none)
+std::vector<Eigen::Index> mirror_slots(const Eigen::SparseMatrix<double>& M) {
+  std::vector<Eigen::Index> mirror(static_cast<std::size_t>(M.nonZeros()), -1);
+  const int* start = M.outerIndexPtr();
+  const int* row = M.innerIndexPtr();
+  for (Eigen::Index j = 0; j < M.outerSize(); ++j)
+    for (int k = start[j]; k < start[j + 1]; ++k) {
+      const int* begin = row + start[row[k]];
+      const int* end = row + start[row[k] + 1];
+      const int* at = std::lower_bound(begin, end, static_cast<int>(j));
+      if (at != end && *at == j) mirror[static_cast<std::size_t>(k)] = at - row;
+    }
+  return mirror;
+}
+
+// Symmetric to round-off: |m_ij - m_ji| <= 1e-13 max |m| for every stored
+// pair (sums of several springs' terms in different orders differ in the
+// last bits, and where they cancel, relative to the largest entry)
+bool is_symmetric(const Eigen::SparseMatrix<double>& M, const std::vector<Eigen::Index>& mirror) {
+  const double* value = M.valuePtr();
+  double largest = 0.0;
+  for (std::size_t k = 0; k < mirror.size(); ++k) largest = std::max(largest, std::abs(value[k]));
+  const double tolerance = 1e-13 * largest;
+  for (std::size_t k = 0; k < mirror.size(); ++k) {
+    const double mirrored = mirror[k] < 0 ? 0.0 : value[mirror[k]];
+    if (!(std::abs(value[k] - mirrored) <= tolerance)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 void ShiftedLinearSolver::factor_sparse_lu() {
   Sparse& s = *sparse_;
   // Order the unknowns again only when the pattern changed (contacts)
   if (s.J.row_start != s.pattern_rows || s.J.column != s.pattern_columns ||
       s.half != s.pattern_half) {
-    s.lu.analyzePattern(s.M);
     s.pattern_rows = s.J.row_start;
     s.pattern_columns = s.J.column;
     s.pattern_half = s.half;
+    s.lu_analyzed = s.cholesky_analyzed = false;
+    s.mirror = mirror_slots(s.M);
+  }
+  // The definite form's velocity system is symmetric positive definite when
+  // the masses are equal (M S = M - c C - c^2 K is for any masses): its
+  // Cholesky factor costs about half the LU (lower triangle only, no pivoting)
+  if (definite_ && s.half > 0 && is_symmetric(s.M, s.mirror)) {
+    if (!s.cholesky_analyzed) {
+      s.cholesky.analyzePattern(s.M);
+      s.cholesky_analyzed = true;
+    }
+    s.cholesky.factorize(s.M);
+    if (s.cholesky.info() == Eigen::Success) {
+      ++s.lu_factorizations;
+      ++s.cholesky_factorizations;
+      factored_ = Factored::cholesky;
+      return;
+    }
+  }
+  if (!s.lu_analyzed) {
+    s.lu.analyzePattern(s.M);
+    s.lu_analyzed = true;
   }
   s.lu.factorize(s.M);
   if (s.lu.info() != Eigen::Success)
@@ -253,23 +338,29 @@ std::uint64_t ShiftedLinearSolver::lu_fallbacks() const {
 
 std::string ShiftedLinearSolver::description() const {
   const char* velocity = sparse_ && sparse_->half > 0 ? ", velocity system" : "";
+  const std::string source = definite_ ? "analytic, definite form" : "analytic";
   switch (kind_) {
     case Kind::dense:
-      return "analytic (dense LU)";
+      return source + " (dense LU)";
     case Kind::sparse:
-      return std::string("analytic (sparse LU") + velocity + ")";
+      return source +
+             (sparse_ && sparse_->cholesky_factorizations > 0 ? " (sparse Cholesky"
+                                                              : " (sparse LU") +
+             velocity + ")";
     case Kind::iterative:
       break;
   }
-  std::string text = "analytic (BiCGSTAB, ";
+  std::string text = source + " (BiCGSTAB, ";
   text += preconditioner_ == PreconditionerKind::multigrid ? "multigrid" : "Jacobi";
   text += velocity;
   text += ": ";
   text += std::to_string(krylov_iterations()) + " iterations";
   if (lu_fallbacks() > 0)
-    text += "; sparse LU for " + std::to_string(sparse_->lu_factorizations) + " of " +
-            std::to_string(factorizations_) + " factorizations after " +
-            std::to_string(lu_fallbacks()) + (lu_fallbacks() == 1 ? " fallback" : " fallbacks");
+    text += std::string(sparse_->cholesky_factorizations > 0 ? "; sparse Cholesky or LU for "
+                                                             : "; sparse LU for ") +
+            std::to_string(sparse_->lu_factorizations) + " of " + std::to_string(factorizations_) +
+            " factorizations after " + std::to_string(lu_fallbacks()) +
+            (lu_fallbacks() == 1 ? " fallback" : " fallbacks");
   return text + ")";
 }
 
@@ -313,6 +404,7 @@ void ShiftedLinearSolver::solve(std::span<const double> b, std::span<double> x) 
     }
   }
   if (factored_ == Factored::lu) s.z = s.lu.solve(s.r);
+  if (factored_ == Factored::cholesky) s.z = s.cholesky.solve(s.r);
   if (m > 0) {
     // dx = b1 + c dv
     out.head(m) = rhs.head(m) + s.c * s.z;

@@ -12,6 +12,12 @@
 // linearized form, and the multigrid BiCGSTAB grows more slowly with size)
 // unless the settings say linear_solver = dense | sparse | iterative.
 //
+// With the setting jacobian = definite, J is the system's definite form W
+// (OdeSystem::definite_sparse_jacobian): the velocity system stays positive
+// definite where compressed springs make J's indefinite, and where it is
+// also symmetric (equal masses) the sparse kind factors it by Cholesky
+// (Eigen's SimplicialLLT, AMD ordering) instead of the LU.
+//
 // On a second-order system y = [x; v], f = [v; a(t, x, v)] both sparse kinds
 // solve the velocity system of Baraff & Witkin ("Large Steps in Cloth
 // Simulation", SIGGRAPH 1998, section 3) instead of A: with J = [[0, I], [Ax, Av]],
@@ -80,13 +86,14 @@ class ShiftedLinearSolver {
   void factor_sparse_lu();
   Kind kind_ = Kind::dense;
   PreconditionerKind preconditioner_ = PreconditionerKind::multigrid;
+  bool definite_ = false;  // setting jacobian = definite: the system's definite form of J
   double krylov_tolerance_ = 1e-12;
   std::unique_ptr<Dense> dense_;
   std::unique_ptr<Sparse> sparse_;
   std::uint64_t factorizations_ = 0, solves_ = 0;
   // What the last sparse factorization left ready: the Krylov solver's
-  // preconditioner, the LU, or nothing (it failed)
-  enum class Factored { none, krylov, lu };
+  // preconditioner, the LU, the Cholesky factor, or nothing (it failed)
+  enum class Factored { none, krylov, lu, cholesky };
   Factored factored_ = Factored::none;
   int lu_factorizations_left_ = 0;  // after a fallback, before the Krylov solver again
 };

@@ -50,9 +50,14 @@ class JacobianBlocks {
   void add_anchored(std::size_t a, bool velocity, const Mat<D>& G) { add(a, a, velocity, -G); }
 
   void set_column_offset(std::size_t offset) { column_offset_ = offset; }
+  // The definite form (OdeSystem::definite_sparse_jacobian): the same
+  // entries, without the terms that make the velocity system indefinite
+  void set_definite(bool definite) { definite_ = definite; }
+  bool definite() const { return definite_; }
 
  private:
   std::vector<Entry> entries_;
+  bool definite_ = false;
   std::size_t column_offset_ = 0;  // where the velocities start in y
 };
 
@@ -160,20 +165,23 @@ class SpringEffect final : public Effect<D> {
 
   void add_jacobian(ConstPointsView<D> x, ConstPointsView<D> v,
                     JacobianBlocks<D>& J) const override {
+    // The definite form drops the dampers' position gains: they are not
+    // symmetric (Baraff & Witkin 1998, section 5.2)
+    const bool definite = J.definite();
     for (const PairSpring& s : pairs_) {
       const Separation<D> sep = separation<D>(x.col(s.a), x.col(s.b));
-      Mat<D> K = spring_stiffness<D>(sep, s.k, s.l_ab);
+      Mat<D> K = spring_stiffness<D>(sep, s.k, s.l_ab, definite);
       if constexpr (Damped) {
-        K += damper_position_gain<D>(sep, v.col(s.a), v.col(s.b), s.c);
+        if (!definite) K += damper_position_gain<D>(sep, v.col(s.a), v.col(s.b), s.c);
         J.add_pair(s.a, s.b, true, damper_velocity_gain<D>(sep, s.c));
       }
       J.add_pair(s.a, s.b, false, K);
     }
     for (const AnchoredSpring& s : anchored_) {
       const Separation<D> sep = separation<D>(x.col(s.a), s.anchor);
-      Mat<D> K = spring_stiffness<D>(sep, s.k, s.l_ab);
+      Mat<D> K = spring_stiffness<D>(sep, s.k, s.l_ab, definite);
       if constexpr (Damped) {
-        K += damper_position_gain<D>(sep, v.col(s.a), Vec<D>::Zero(), s.c);
+        if (!definite) K += damper_position_gain<D>(sep, v.col(s.a), Vec<D>::Zero(), s.c);
         J.add_anchored(s.a, true, damper_velocity_gain<D>(sep, s.c));
       }
       J.add_anchored(s.a, false, K);
@@ -326,7 +334,7 @@ class CollisionEffect final : public Effect<D> {
     gather(x);
     const std::size_t n_free = free_index_.size();
     for_each_contact([&](std::size_t i, std::size_t j, const Separation<D>& sep, double) {
-      const Mat<D> K = spring_stiffness<D>(sep, k_c_, r_[i] + r_[j]);
+      const Mat<D> K = spring_stiffness<D>(sep, k_c_, r_[i] + r_[j], J.definite());
       if (j < n_free)  // both free (i < j)
         J.add_pair(free_index_[i], free_index_[j], false, K);
       else if (i < n_free)

@@ -166,10 +166,19 @@ class ParticleSystemD final : public ParticleSystem {
   // in the order the full assembly adds them, so its sums are the same.
   void evaluate_sparse_jacobian(double, std::span<const double> y,
                                 SparseMatrixCsr& J) const override {
+    assemble_jacobian(y, J, false);
+  }
+  void evaluate_definite_sparse_jacobian(double, std::span<const double> y,
+                                         SparseMatrixCsr& W) const override {
+    assemble_jacobian(y, W, true);
+  }
+
+  void assemble_jacobian(std::span<const double> y, SparseMatrixCsr& J, bool definite) const {
     const ConstPointsView<D> x = positions<D>(y), v = velocities<D>(y);
     const std::size_t n = dimension(), half = second_order_size();
     blocks_.clear();
     blocks_.set_column_offset(half);
+    blocks_.set_definite(definite);
     for (const auto& effect : effects_) effect->add_jacobian(x, v, blocks_);
     const auto& entries = blocks_.entries();
     if (pattern_row_start_.size() != n + 1 || !same_places(entries)) assemble_pattern(n, half);

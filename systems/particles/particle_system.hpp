@@ -54,6 +54,9 @@ class ParticleSystem : public OdeSystem {
     return static_cast<std::size_t>(space_dimension_);
   }
   bool has_sparse_jacobian() const final { return true; }
+  // Without the compressed springs' and contacts' stiffness across their
+  // direction and the dampers' position gains (effects.hpp)
+  bool has_definite_jacobian() const final { return true; }
 
   // The effects that take part in the derivative, in the order they run.
   virtual const std::vector<std::string>& effects() const = 0;

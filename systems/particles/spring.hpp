@@ -25,10 +25,16 @@ inline void add_spring(std::size_t a, std::size_t b, double k, double l_ab,
 
 // K = df_a/dp_b = k [(1 - l_ab/L) I + (l_ab/L) d d^T];  df_a/dp_a = -K.
 // (Zero at coincident points, where the force is taken as zero.)
+// K's eigenvalues are k along d and k (1 - l_ab/L) across it: negative for a
+// compressed spring (L < l_ab), whose buckling makes the pair's stiffness
+// indefinite.  The definite form keeps k along d and nothing across it
+// there (Choi & Ko, "Stable but Responsive Cloth", SIGGRAPH 2002, section 5).
 template <int D>
-inline Mat<D> spring_stiffness(const Separation<D>& s, double k, double l_ab) {
+inline Mat<D> spring_stiffness(const Separation<D>& s, double k, double l_ab,
+                               bool definite = false) {
   if (s.L <= coincident_distance) return Mat<D>::Zero();
   const double ratio = l_ab * s.inverse_L;
+  if (definite && ratio > 1.0) return k * s.d * s.d.transpose();  // k d d^T: along d only
   return k * ((1.0 - ratio) * Mat<D>::Identity() + ratio * s.d * s.d.transpose());
 }
 

@@ -232,11 +232,11 @@ TEST_CASE("a setting the method does not take is refused, naming the ones it tak
             "preconditoner=jacobi", "--out", "OUT"},
            "method 'backward-euler' has no setting 'preconditoner' (did you mean "
            "'preconditioner'?); "
-           "its settings are linear_solver preconditioner linear_rtol memory_limit newton_rtol "
-           "newton_atol"},
+           "its settings are linear_solver preconditioner linear_rtol jacobian memory_limit "
+           "newton_rtol newton_atol"},
           {{"simulate", pendulum, "--method", "linearized-backward-euler", "--dt", "1e-2",
             "--setting", "newton_rtol=1e-8", "--out", "OUT"},
-           "its settings are linear_solver preconditioner linear_rtol memory_limit\n"},
+           "its settings are linear_solver preconditioner linear_rtol jacobian memory_limit\n"},
           {{"solve", "--problem", "dahlquist", "--method", "gsl:rk4", "--dt", "0.1", "--setting",
             "max_order=2", "--out", "OUT"},
            "method 'gsl:rk4' has no setting 'max_order'; its settings are initial_step"},

@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "experiments/order_fit.hpp"
 #include "experiments/request.hpp"
+#include "experiments/step_limit.hpp"
 #include "integrators/registry.hpp"
 #include "systems/particles/particle_system.hpp"
 #include "systems/particles/scene_reader.hpp"
@@ -211,4 +213,113 @@ TEST_CASE(
     splits += r.result.statistics.split_steps;
   }
   CHECK(splits > 0);  // the case does need the splitting
+}
+
+TEST_CASE(
+    "with the definite Jacobian, linearized backward Euler at dt = 1e-2 stays stable "
+    "on the k = 5e6 cloth, where the exact Jacobian's run gains energy",
+    "[numeric][hard][definite]") {
+  // dt = 1e-2 is about 300 times the explicit limit.  Springs compressed by
+  // the swing give J real eigenvalues lambda > 0, where the step's factor
+  // 1 / (1 - h lambda) exceeds the true growth e^(h lambda) without bound
+  // near h lambda = 1.  The definite form W (no compressed stiffness across
+  // a spring, no damper position gains) has none, so the step is a W-method
+  // with |(I - h W)^-1| <= 1 on the velocity system.  Stable is
+  // step_limit.hpp's measure: no divergence, no failure, energy below
+  // E(0) + 10 S(0) over the 0.2 s of the sweep.
+  const auto cloth = load("stiff_cloth_5e6");
+  std::vector<double> y0(cloth->dimension());
+  cloth->initial_state(y0);
+  CHECK(instability(*cloth, y0, "linearized-backward-euler", 1e-2, 0.2) == "energy grew");
+  CHECK(instability(*cloth, y0, "linearized-backward-euler", 1e-2, 0.2,
+                    {{"jacobian", "definite"}}) == "");
+}
+
+TEST_CASE(
+    "the definite velocity system is factored by Cholesky, and its steps are "
+    "BiCGSTAB's on the same system",
+    "[numeric][linear][hard][definite]") {
+  // Five steps of 1e-2 s on the k = 5e6 cloth with jacobian = definite: the
+  // default sparse kind factors the symmetric positive definite velocity
+  // system by Cholesky; BiCGSTAB with the multigrid solves the same system
+  // to |S dv - r| <= 1e-12 |r|.  cond(S) <= 1 + (w_max h)^2 ~ 4e5
+  // (w_max ~ 63000 1/s), |dv| <= 55 m/s as in the test above, so the
+  // positions differ by under 1e-2 x 4e5 x 1e-12 x 55 ~ 2e-10 m a step.
+  const auto cloth = load("stiff_cloth_5e6");
+  std::vector<std::vector<double>> finals;
+  for (const char* linear_solver : {"sparse", "iterative"}) {
+    std::vector<double> y(cloth->dimension());
+    cloth->initial_state(y);
+    SolveOptions options;
+    options.dt = 1e-2;
+    options.settings = {{"jacobian", "definite"}, {"linear_solver", linear_solver}};
+    const SolveResult r =
+        make_method("linearized-backward-euler")->integrate(*cloth, 0.0, 0.05, y, options);
+    REQUIRE(r.status == SolveStatus::ok);
+    const std::string& used = r.statistics.jacobian_source;
+    INFO(used);
+    if (std::string(linear_solver) == "sparse")
+      CHECK(used == "analytic, definite form (sparse Cholesky, velocity system)");
+    else
+      CHECK(used.find("fallback") == std::string::npos);
+    finals.push_back(y);
+  }
+  CHECK(position_gap(*cloth, finals[1], finals[0]) <= 5 * 2e-10);
+}
+
+TEST_CASE("linearized backward Euler with the definite Jacobian is of order 1",
+          "[numeric][order][definite]") {
+  // A W-method: y1 = y0 + h (I - h W)^-1 f(y0) = y0 + h f(y0) + O(h^2) for
+  // any bounded W, so the global error at fixed T falls as dt^1.  A damped
+  // chain of four free particles beside a pinned one (k = 50 N/m, c = 0.1
+  // N s/m, 0.1 kg), its springs compressed to two thirds of their rest
+  // length (so W drops their cross stiffness), under gravity; the error at
+  // T = 0.5 s against CVODE BDF at rtol 1e-11, for dt = 2e-3 / 2^j,
+  // j = 0 ... 4 (measured: 9.6e-3 m down to 6.2e-4 m).  The least-squares slope of
+  // log(error) against log(dt) (order_fit.hpp) must be within 0.1 of 1,
+  // every point in its asymptotic range.
+  particles::Scene scene;
+  scene.dimension = 2;
+  scene.gravity = Eigen::Vector3d(0.0, -9.8, 0.0);
+  for (int i = 0; i < 5; ++i) {
+    particles::ParticleSpec p;
+    p.position = Eigen::Vector3d(0.1 * i, -0.02 * i * i, 0.0);
+    p.mass = 0.1;
+    p.pinned = i == 0;
+    scene.particles.push_back(p);
+  }
+  for (std::size_t i = 0; i + 1 < 5; ++i) {
+    const double distance = (scene.particles[i + 1].position - scene.particles[i].position).norm();
+    scene.springs.push_back({i, i + 1, 50.0, 1.5 * distance, 0.1});
+  }
+  const auto chain = particles::make_particle_system(scene);
+  std::vector<double> y0(chain->dimension()), reference = y0;
+  chain->initial_state(y0);
+  SparseMatrixCsr J, W;
+  chain->sparse_jacobian(0.0, y0, J);
+  chain->definite_sparse_jacobian(0.0, y0, W);
+  REQUIRE(W.value != J.value);  // the definite form is another matrix here
+  reference = y0;
+  SolveOptions tight;
+  tight.rtol = 1e-11;
+  tight.atol = 1e-13;
+  REQUIRE(make_method("cvode:bdf")->integrate(*chain, 0.0, 0.5, reference, tight).status ==
+          SolveStatus::ok);
+  std::vector<double> dt, error;
+  for (int j = 0; j <= 4; ++j) {
+    std::vector<double> y = y0;
+    SolveOptions options;
+    options.dt = 2e-3 / std::pow(2.0, j);
+    options.settings = {{"jacobian", "definite"}};
+    REQUIRE(
+        make_method("linearized-backward-euler")->integrate(*chain, 0.0, 0.5, y, options).status ==
+        SolveStatus::ok);
+    dt.push_back(*options.dt);
+    error.push_back(position_gap(*chain, y, reference));
+  }
+  const std::vector<double> none(dt.size(), 0.0);
+  const OrderFit fit = fit_order(dt, error, none, none, 1);
+  INFO("slope " << fit.slope << ", " << fit.note);
+  CHECK(fit.points_used == 5);
+  CHECK(std::abs(fit.slope - 1.0) <= 0.1);
 }

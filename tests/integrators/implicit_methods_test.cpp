@@ -294,7 +294,11 @@ TEST_CASE("the linear solver's settings are checked", "[linear][errors]") {
   SolveOptions options;
   options.dt = 1e-2;
   for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
-           {"preconditioner", "ilu"}, {"linear_rtol", "0"}, {"linear_rtol", "1e-8x"}}) {
+           {"preconditioner", "ilu"},
+           {"linear_rtol", "0"},
+           {"linear_rtol", "1e-8x"},
+           {"jacobian", "symmetric"},
+           {"jacobian", "definite"}}) {  // the chain has no definite form
     options.settings = {{key, value}};
     INFO(key << " = " << value);
     CHECK_THROWS_AS(make_method("backward-euler")->integrate(chain, 0.0, 0.1, y, options),

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -92,4 +94,91 @@ TEST_CASE("the analytic sparse Jacobian matches central differences on random sc
   CHECK(difference <= 1e-7 * largest);
   // The scene has contacts, so the collision blocks were checked too
   CHECK(system->energy(y).collision > 0.0);
+}
+
+namespace {
+
+// M S = M - c Av_f - c^2 Ax_f with Av_f, Ax_f the force blocks (J's lower
+// rows times the masses): the velocity system of the implicit methods,
+// times the masses, dense
+Eigen::MatrixXd mass_velocity_system(const SparseMatrixCsr& J, const std::vector<double>& masses,
+                                     int D, double c) {
+  const std::size_t m = J.rows / 2;
+  Eigen::MatrixXd MS =
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+  for (std::size_t r = m; r < J.rows; ++r) {
+    const double mass = masses[(r - m) / static_cast<std::size_t>(D)];
+    MS(static_cast<Eigen::Index>(r - m), static_cast<Eigen::Index>(r - m)) += mass;
+    for (std::size_t k = J.row_start[r]; k < J.row_start[r + 1]; ++k) {
+      const std::size_t j = J.column[k];
+      const double weight = j < m ? -c * c : -c;
+      MS(static_cast<Eigen::Index>(r - m), static_cast<Eigen::Index>(j < m ? j : j - m)) +=
+          weight * mass * J.value[k];
+    }
+  }
+  return MS;
+}
+
+}  // namespace
+
+TEST_CASE("the definite Jacobian keeps J's pattern and makes the velocity system definite",
+          "[numeric][particles][jacobian]") {
+  // The random scenes have compressed springs (rest lengths up to twice the
+  // distance), dampers and contacts.  With the exact J, M S = M - c C - c^2 K
+  // is indefinite at large c: a compressed spring's stiffness across its
+  // direction, k (1 - l/L) < 0, and the dampers' position gains (not
+  // symmetric).  With the definite form W, -K and -C are sums of
+  // k d d^T, k (1 - l/L)(I - d d^T) with l < L, and c d d^T (positive
+  // semidefinite), so M S_W is symmetric with eigenvalues >= the least mass.
+  const int dimension = GENERATE(2, 3);
+  const std::uint64_t seed = GENERATE(1, 2, 3);
+  const Scene scene = random_scene(dimension, seed);
+  const auto system = make_particle_system(scene);
+  REQUIRE(system->has_definite_jacobian());
+  std::vector<double> y(system->dimension()), masses;
+  system->initial_state(y);
+  for (const ParticleSpec& p : scene.particles)
+    if (!p.pinned) masses.push_back(p.mass);
+  const double least_mass = *std::min_element(masses.begin(), masses.end());
+
+  SparseMatrixCsr J, W;
+  system->sparse_jacobian(0.0, y, J);
+  system->definite_sparse_jacobian(0.0, y, W);
+  CHECK(W.row_start == J.row_start);
+  CHECK(W.column == J.column);
+  bool exact_indefinite = false;
+  for (const double c : {1e-2, 1.0, 100.0}) {
+    const Eigen::MatrixXd exact = mass_velocity_system(J, masses, dimension, c);
+    const Eigen::MatrixXd definite = mass_velocity_system(W, masses, dimension, c);
+    INFO("dimension " << dimension << ", seed " << seed << ", c " << c);
+    CHECK((definite - definite.transpose()).cwiseAbs().maxCoeff() <=
+          1e-13 * definite.cwiseAbs().maxCoeff());
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> of_definite(
+        0.5 * (definite + definite.transpose()));
+    CHECK(of_definite.eigenvalues().minCoeff() >= least_mass * (1.0 - 1e-9));
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> of_exact(0.5 *
+                                                                  (exact + exact.transpose()));
+    if (of_exact.eigenvalues().minCoeff() < 0.0) exact_indefinite = true;
+  }
+  CHECK(exact_indefinite);  // the scenes do test the difference
+}
+
+TEST_CASE("the definite Jacobian is the exact one where springs are stretched and undamped",
+          "[numeric][particles][jacobian]") {
+  // No compressed spring, no damper, no contact: nothing to drop
+  Scene scene = random_scene(3, 4);
+  for (SpringSpec& s : scene.springs) {
+    s.l_ab = 0.5 * (scene.particles[s.b].position - scene.particles[s.a].position).norm();
+    s.c = 0.0;
+  }
+  for (ParticleSpec& p : scene.particles) p.radius = 1e-3;
+  scene.walls.clear();
+  const auto system = make_particle_system(scene);
+  std::vector<double> y(system->dimension());
+  system->initial_state(y);
+  SparseMatrixCsr J, W;
+  system->sparse_jacobian(0.0, y, J);
+  system->definite_sparse_jacobian(0.0, y, W);
+  CHECK(W.column == J.column);
+  CHECK(W.value == J.value);
 }
