@@ -8,6 +8,8 @@
 //     Jacobi preconditioner, and by the sparse LU (the default below): the
 //     multigrid keeps the iterations per solve nearly flat, so its cost grows
 //     about linearly with N^2, where Jacobi's iterations and the LU's fill grow.
+//   - linearized backward Euler with the definite Jacobian (jacobian =
+//     definite) on the same cloths, by Cholesky and by the multigrid;
 //   - rk4 on N x N stiff cloths, N = 32, 64, 128, on one thread and two
 //     (ParticleSystemOptions::threads): the derivative's loops and rk4's
 //     stage sums split by particles (OdeSystem::for_each_part).
@@ -77,18 +79,19 @@ BENCHMARK_CAPTURE(BM_cvode_bdf_stiff_cloth_32, gmres, "gmres")->Unit(benchmark::
 
 // Ten steps of dt = 1e-2 on an N x N stiff cloth with one linear solver
 void BM_implicit_stiff_cloth(benchmark::State& state, const char* method, const char* linear_solver,
-                             const char* preconditioner) {
+                             const char* preconditioner, const char* jacobian = "exact") {
   SolveOptions options;
   options.dt = 1e-2;
   options.settings["linear_solver"] = linear_solver;
+  options.settings["jacobian"] = jacobian;
   if (*preconditioner) options.settings["preconditioner"] = preconditioner;
   solve(state, method, options, static_cast<std::size_t>(state.range(0)), 0.1);
 }
-#define STIFF_CLOTH_CASE(name, method, linear_solver, preconditioner)                     \
-  BENCHMARK_CAPTURE(BM_implicit_stiff_cloth, name, method, linear_solver, preconditioner) \
-      ->Arg(16)                                                                           \
-      ->Arg(32)                                                                           \
-      ->Arg(64)                                                                           \
+#define STIFF_CLOTH_CASE(name, method, linear_solver, ...)                             \
+  BENCHMARK_CAPTURE(BM_implicit_stiff_cloth, name, method, linear_solver, __VA_ARGS__) \
+      ->Arg(16)                                                                        \
+      ->Arg(32)                                                                        \
+      ->Arg(64)                                                                        \
       ->Unit(benchmark::kMillisecond)
 STIFF_CLOTH_CASE(backward_euler_multigrid, "backward-euler", "iterative", "multigrid")->Arg(128);
 STIFF_CLOTH_CASE(backward_euler_jacobi, "backward-euler", "iterative", "jacobi");
@@ -97,6 +100,14 @@ STIFF_CLOTH_CASE(linearized_multigrid, "linearized-backward-euler", "iterative",
     ->Arg(128);
 STIFF_CLOTH_CASE(linearized_jacobi, "linearized-backward-euler", "iterative", "jacobi");
 STIFF_CLOTH_CASE(linearized_sparse_lu, "linearized-backward-euler", "sparse", "")->Arg(128);
+// The definite form (jacobian = definite): Cholesky of the symmetric positive
+// definite velocity system, or BiCGSTAB with the multigrid on it
+STIFF_CLOTH_CASE(linearized_definite_cholesky, "linearized-backward-euler", "sparse", "",
+                 "definite")
+    ->Arg(128);
+STIFF_CLOTH_CASE(linearized_definite_multigrid, "linearized-backward-euler", "iterative",
+                 "multigrid", "definite")
+    ->Arg(128);
 
 // The 32 x 32 scene as shipped: 2 s of linearized backward Euler at dt = 1e-2.
 // Once the cloth swings, compressed springs make the velocity system
@@ -154,16 +165,18 @@ void run_sweep(const std::string& folder) {
     benchmarks::write_sweep(rows, settings, folder);
     std::cout << "wrote " << folder << "/stiffness_sweep.csv (stepwise plot " << folder << ")\n";
   }
-  for (const std::size_t N : {32, 64}) {
-    const benchmarks::StepProfile p = benchmarks::profile_linearized_step(N, 5e6, 5e-3);
-    const double parts = p.derivative + p.jacobian + p.factor + p.solve;
-    std::cout << "one linearized backward Euler step, " << N << " x " << N
-              << " cloth, k 5e6, dt 5e-3: " << p.whole << " ms; f " << p.derivative << " ms, J "
-              << p.jacobian << " ms, assembly + LU " << p.factor << " ms, solve " << p.solve
-              << " ms, the rest (not broken down: the first step's ordering of the unknowns "
-                 "shared over ten, the method's setup, the step's vectors) "
-              << p.whole - parts << " ms\n";
-  }
+  for (const bool definite : {false, true})
+    for (const std::size_t N : {32, 64}) {
+      const benchmarks::StepProfile p = benchmarks::profile_linearized_step(N, 5e6, 5e-3, definite);
+      const double parts = p.derivative + p.jacobian + p.factor + p.solve;
+      std::cout << "one linearized backward Euler step" << (definite ? " (jacobian=definite)" : "")
+                << ", " << N << " x " << N << " cloth, k 5e6, dt 5e-3: " << p.whole << " ms; f "
+                << p.derivative << " ms, J " << p.jacobian << " ms, assembly + "
+                << (definite ? "Cholesky " : "LU ") << p.factor << " ms, solve " << p.solve
+                << " ms, the rest (not broken down: the first step's ordering of the unknowns "
+                   "shared over ten, the method's setup, the step's vectors) "
+                << p.whole - parts << " ms\n";
+    }
 }
 
 }  // namespace

@@ -76,7 +76,8 @@ NamedRun parse_run(const std::string& label) {
   if (space == std::string::npos) return {label, {}};
   const std::string setting = label.substr(space + 1);
   const auto equals = setting.find('=');
-  if (equals == std::string::npos) throw UsageError("a sweep run's setting needs key=value: " + label);
+  if (equals == std::string::npos)
+    throw UsageError("a sweep run's setting needs key=value: " + label);
   return {label.substr(0, space), {{setting.substr(0, equals), setting.substr(equals + 1)}}};
 }
 
@@ -200,12 +201,13 @@ void write_sweep(const std::vector<SweepRow>& rows, const SweepSettings& setting
   folder.commit();
 }
 
-StepProfile profile_linearized_step(std::size_t N, double k, double dt) {
+StepProfile profile_linearized_step(std::size_t N, double k, double dt, bool definite) {
   const auto system = particles::make_particle_system(stiff_cloth(N, k));
   std::vector<double> y(system->dimension()), f(y.size()), x(y.size());
   system->initial_state(y);
   SolveOptions options;
   options.dt = dt;
+  options.settings["jacobian"] = definite ? "definite" : "exact";
   // A few steps of motion first: the springs stretched and turned
   make_method("linearized-backward-euler")->integrate(*system, 0.0, 5 * dt, y, options);
   ShiftedLinearSolver solver;
@@ -222,7 +224,12 @@ StepProfile profile_linearized_step(std::size_t N, double k, double dt) {
   };
   StepProfile p;
   p.derivative = time([&] { system->derivative(5 * dt, y, f); });
-  p.jacobian = time([&] { system->sparse_jacobian(5 * dt, y, J); });
+  p.jacobian = time([&] {
+    if (definite)
+      system->definite_sparse_jacobian(5 * dt, y, J);
+    else
+      system->sparse_jacobian(5 * dt, y, J);
+  });
   // factor() evaluates J, assembles the velocity system and factors it
   p.factor = time([&] { solver.factor(*system, 5 * dt, y, dt); }) - p.jacobian;
   p.solve = time([&] { solver.solve(f, x); });

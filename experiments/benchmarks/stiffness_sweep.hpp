@@ -66,12 +66,13 @@ void write_sweep(const std::vector<SweepRow>& rows, const SweepSettings& setting
                  const std::string& folder);
 
 // One linearized backward Euler step of dt on the N x N cloth of stiffness
-// k, after five steps of motion, in its parts (ms, medians of 5): f, J, the
-// velocity system's assembly and LU (factor, without J), one solve, and a
-// whole step (a tenth of ten).
+// k, after five steps of motion, in its parts (ms, medians of 5): f, J (or
+// its definite form), the velocity system's assembly and LU (Cholesky for
+// the definite form; factor, without J), one solve, and a whole step (a
+// tenth of ten).
 struct StepProfile {
   double derivative = 0.0, jacobian = 0.0, factor = 0.0, solve = 0.0, whole = 0.0;
 };
-StepProfile profile_linearized_step(std::size_t N, double k, double dt);
+StepProfile profile_linearized_step(std::size_t N, double k, double dt, bool definite = false);
 
 }  // namespace stepwise::benchmarks
