@@ -89,11 +89,13 @@ class OdeSystem {
 
   // A definite form W of the sparse Jacobian, for the implicit methods'
   // setting jacobian = definite: W has J's pattern, and on a second-order
-  // system its velocity system I - c Wv - c^2 Wx is positive definite for
-  // every c > 0, where J's may not be (a particle system drops the terms of
+  // system with masses M its velocity system S = I - c Wv - c^2 Wx has
+  // M S symmetric positive definite for every c > 0 (S's eigenvalues real
+  // and >= 1), where J's may not (a particle system drops the terms of
   // compressed springs and of the dampers' positions, Choi & Ko 2002).
-  // Newton's iterations with W converge to the same steps, more slowly; the
-  // linearized method becomes a W-method, still of order 1.
+  // The linearized method becomes a W-method, still of order 1.  Newton's
+  // iterations keep the exact residual, so where they converge it is to
+  // the same steps, but with W they contract more slowly, if at all.
   virtual bool has_definite_jacobian() const { return false; }
   void definite_sparse_jacobian(double t, std::span<const double> y, SparseMatrixCsr& W) const {
     if (!has_definite_jacobian())

@@ -3,13 +3,17 @@
 //   - cvode:bdf on the 32 x 32 stiff cloth with the dense, KLU and GMRES
 //     linear solvers (the same tolerances, the same 2 ms of motion);
 //   - our backward Euler and linearized backward Euler on N x N stiff
-//     cloths, N = 16, 32, 64, ten steps at dt = 1e-2, on the velocity system
-//     by BiCGSTAB with the multigrid (the default above 50000 states) or
-//     Jacobi preconditioner, and by the sparse LU (the default below): the
+//     cloths, N = 16, 32, 64 (and 128 for some), ten steps at dt = 1e-2, on
+//     the velocity system by BiCGSTAB with the multigrid (the default
+//     above 50000 states) or Jacobi preconditioner, and by the sparse LU
+//     (the default below): the
 //     multigrid keeps the iterations per solve nearly flat, so its cost grows
 //     about linearly with N^2, where Jacobi's iterations and the LU's fill grow.
 //   - linearized backward Euler with the definite Jacobian (jacobian =
 //     definite) on the same cloths, by Cholesky and by the multigrid;
+//   - first, the stiffness sweep (stiffness_sweep.hpp: explicit methods at
+//     their stable steps against the linearized form with either Jacobian)
+//     and the profile of one linearized step with either Jacobian;
 //   - rk4 on N x N stiff cloths, N = 32, 64, 128, on one thread and two
 //     (ParticleSystemOptions::threads): the derivative's loops and rk4's
 //     stage sums split by particles (OdeSystem::for_each_part).

@@ -5,9 +5,9 @@
 //   - each explicit method at its largest stable step of the ladder
 //     dt = 1e-2 / 2^j, j = 0 ... 16 (stable: step_limit.hpp's instability(),
 //     a run that neither diverges nor fails nor gains energy), and
-//   - backward Euler and its linearized form at dt = 1e-2, with the exact
-//     Jacobian and its definite form (setting jacobian = definite), stable
-//     or not (the measure says which),
+//   - backward Euler and its linearized form at dt = 1e-2, the linearized
+//     one with the exact Jacobian and with its definite form (setting
+//     jacobian = definite), stable or not (the measure says which),
 // each the median of `repeats` runs (backward Euler: one, it is slow).  The
 // crossover is the smallest k at which linearized backward Euler is faster
 // than every stable explicit run, itself stable or (require_stable false)
@@ -42,8 +42,9 @@ struct SweepSettings {
   std::vector<double> stiffnesses{5e4, 5e5, 5e6, 5e7};
   std::vector<std::string> explicit_methods{"symplectic-euler", "verlet", "rk4"};
   // A name, or a name and one setting.  (Backward Euler with the definite
-  // form converges to the same steps, but its Newton iterations are slower:
-  // 20 s against 1.8 s at k = 5e4, 99 s against 45 s at 5e7, in one run.)
+  // form is left out: its Newton iterations contract slowly, and in one run
+  // with the LU it took 20 s against 1.8 s at k = 5e4, 99 s against 45 s
+  // at 5e7.)
   std::vector<std::string> implicit_methods{"linearized-backward-euler",
                                             "linearized-backward-euler jacobian=definite",
                                             "backward-euler"};

@@ -25,8 +25,9 @@ struct ShiftedLinearSolver::Dense {
 // The system solved is M z = r: the velocity system S dv = b2 + c Ax b1 of a
 // second-order system, else A dy = b itself.  The column ordering (SparseLU's
 // analyzePattern) is recomputed only when the Jacobian's pattern changes, as
-// it does when contacts come and go.  The factorizations (LU, multigrid
-// setup) allocate inside Eigen; the Krylov solves allocate nothing.
+// it does when contacts come and go.  The factorizations (LU, Cholesky,
+// which copies the permuted matrix at each call, multigrid setup) allocate
+// inside Eigen; the Krylov solves allocate nothing.
 struct ShiftedLinearSolver::Sparse {
   using Matrix = Eigen::SparseMatrix<double>;
   SparseMatrixCsr J;
@@ -40,10 +41,10 @@ struct ShiftedLinearSolver::Sparse {
   // not change between steps) is assembled by values alone
   std::vector<std::size_t> slot_rows, slot_columns;
   std::size_t slot_half = 0;
-  std::vector<Eigen::Index> slot, diagonal_slot;  // slot[k] = -1: entry k is not in M
+  std::vector<Eigen::Index> slot, diagonal_slot;           // slot[k] = -1: entry k is not in M
   std::vector<std::size_t> pattern_rows, pattern_columns;  // of the last analysis
   std::size_t pattern_half = 0;
-  bool lu_analyzed = false, cholesky_analyzed = false;  // for that pattern
+  bool lu_analyzed = false, cholesky_analyzed = false, mirror_ready = false;  // for that pattern
   // The slot of entry (j, i) for each slot of (i, j), -1 where M has none:
   // M is symmetric when every pair of mirrored values agrees
   std::vector<Eigen::Index> mirror;
@@ -82,8 +83,9 @@ void ShiftedLinearSolver::prepare(const OdeSystem& system, const SolveOptions& o
   }
   // J, the shifted matrix and its LU
   if (kind_ == Kind::dense)
-    check_dense_memory("the dense linear solver of this implicit method", options, n, 3.0,
-                       "use the setting linear_solver=sparse or iterative (with a sparse Jacobian)");
+    check_dense_memory(
+        "the dense linear solver of this implicit method", options, n, 3.0,
+        "use the setting linear_solver=sparse or iterative (with a sparse Jacobian)");
   const std::string preconditioner = setting(options, "preconditioner").value_or("");
   if (preconditioner.empty() || preconditioner == "multigrid") {
     preconditioner_ = PreconditionerKind::multigrid;
@@ -153,7 +155,7 @@ void ShiftedLinearSolver::factor(const OdeSystem& system, double t, std::span<co
       std::fill(d.J.begin(), d.J.end(), 0.0);
       for (std::size_t r = 0; r < d.W.rows; ++r)
         for (std::size_t k = d.W.row_start[r]; k < d.W.row_start[r + 1]; ++k)
-          d.J[r * d.W.cols + d.W.column[k]] += d.W.value[k];
+          d.J[r * static_cast<std::size_t>(n) + d.W.column[k]] += d.W.value[k];
     } else {
       system.jacobian(t, y, d.J);
     }
@@ -296,12 +298,15 @@ void ShiftedLinearSolver::factor_sparse_lu() {
     s.pattern_rows = s.J.row_start;
     s.pattern_columns = s.J.column;
     s.pattern_half = s.half;
-    s.lu_analyzed = s.cholesky_analyzed = false;
-    s.mirror = mirror_slots(s.M);
+    s.lu_analyzed = s.cholesky_analyzed = s.mirror_ready = false;
   }
   // The definite form's velocity system is symmetric positive definite when
   // the masses are equal (M S = M - c C - c^2 K is for any masses): its
   // Cholesky factor costs about half the LU (lower triangle only, no pivoting)
+  if (definite_ && s.half > 0 && !s.mirror_ready) {
+    s.mirror = mirror_slots(s.M);
+    s.mirror_ready = true;
+  }
   if (definite_ && s.half > 0 && is_symmetric(s.M, s.mirror)) {
     if (!s.cholesky_analyzed) {
       s.cholesky.analyzePattern(s.M);
@@ -336,6 +341,13 @@ std::uint64_t ShiftedLinearSolver::lu_fallbacks() const {
   return sparse_ ? sparse_->lu_fallbacks : 0;
 }
 
+// "LU", "Cholesky", or "Cholesky and LU": which the direct factorizations were
+std::string ShiftedLinearSolver::direct_factorizations() const {
+  if (!sparse_ || sparse_->cholesky_factorizations == 0) return "LU";
+  return sparse_->cholesky_factorizations == sparse_->lu_factorizations ? "Cholesky"
+                                                                        : "Cholesky and LU";
+}
+
 std::string ShiftedLinearSolver::description() const {
   const char* velocity = sparse_ && sparse_->half > 0 ? ", velocity system" : "";
   const std::string source = definite_ ? "analytic, definite form" : "analytic";
@@ -343,10 +355,7 @@ std::string ShiftedLinearSolver::description() const {
     case Kind::dense:
       return source + " (dense LU)";
     case Kind::sparse:
-      return source +
-             (sparse_ && sparse_->cholesky_factorizations > 0 ? " (sparse Cholesky"
-                                                              : " (sparse LU") +
-             velocity + ")";
+      return source + " (sparse " + direct_factorizations() + velocity + ")";
     case Kind::iterative:
       break;
   }
@@ -356,8 +365,7 @@ std::string ShiftedLinearSolver::description() const {
   text += ": ";
   text += std::to_string(krylov_iterations()) + " iterations";
   if (lu_fallbacks() > 0)
-    text += std::string(sparse_->cholesky_factorizations > 0 ? "; sparse Cholesky or LU for "
-                                                             : "; sparse LU for ") +
+    text += "; sparse " + direct_factorizations() + " for " +
             std::to_string(sparse_->lu_factorizations) + " of " + std::to_string(factorizations_) +
             " factorizations after " + std::to_string(lu_fallbacks()) +
             (lu_fallbacks() == 1 ? " fallback" : " fallbacks");

@@ -31,8 +31,9 @@
 // iteration count nearly flat as scenes grow.  Compressed springs make S
 // indefinite (transverse stiffness k (1 - l/L) < 0), and there BiCGSTAB may
 // need many more iterations: a solve that has not converged after 100 (with
-// Jacobi: 500) falls back to the sparse LU of the same system, which the next
-// 8 factorizations keep before the Krylov solver is tried again.
+// Jacobi: 500) falls back to the sparse LU (or Cholesky, as above) of the
+// same system, which the next 8 factorizations keep before the Krylov solver
+// is tried again.
 
 #include <memory>
 #include <span>
@@ -57,8 +58,9 @@ class ShiftedLinearSolver {
   static constexpr std::size_t dense_limit = 64, sparse_lu_limit = 50000;
 
   // Choose the kind (settings "linear_solver", "preconditioner",
-  // "linear_rtol", else by size) and size the buffers; throws UsageError for
-  // an impossible choice.
+  // "linear_rtol", else by size) and the Jacobian's form (setting "jacobian"
+  // = exact | definite), and size the buffers; throws UsageError for an
+  // impossible choice.
   void prepare(const OdeSystem& system, const SolveOptions& options);
 
   // Evaluate J at (t, y) and factor I - c J.  Throws StepFailure if singular.
@@ -84,6 +86,7 @@ class ShiftedLinearSolver {
   struct Sparse;
   void assemble(double c);
   void factor_sparse_lu();
+  std::string direct_factorizations() const;
   Kind kind_ = Kind::dense;
   PreconditionerKind preconditioner_ = PreconditionerKind::multigrid;
   bool definite_ = false;  // setting jacobian = definite: the system's definite form of J

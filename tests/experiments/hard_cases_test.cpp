@@ -223,10 +223,12 @@ TEST_CASE(
   // the swing give J real eigenvalues lambda > 0, where the step's factor
   // 1 / (1 - h lambda) exceeds the true growth e^(h lambda) without bound
   // near h lambda = 1.  The definite form W (no compressed stiffness across
-  // a spring, no damper position gains) has none, so the step is a W-method
-  // with |(I - h W)^-1| <= 1 on the velocity system.  Stable is
-  // step_limit.hpp's measure: no divergence, no failure, energy below
-  // E(0) + 10 S(0) over the 0.2 s of the sweep.
+  // a spring, no damper position gains) has none: on y' = J y the W-method
+  // steps by I + h (I - h W)^-1 J, which damps the modes W keeps and takes
+  // the dropped buckling term explicitly, growing it by about 1 + h sqrt(mu)
+  // (mu its stiffness over the mass) <= e^(h sqrt(mu)), the true growth.
+  // Stable is step_limit.hpp's measure: no divergence, no failure, energy
+  // below E(0) + 10 S(0) over the 0.2 s of the sweep.
   const auto cloth = load("stiff_cloth_5e6");
   std::vector<double> y0(cloth->dimension());
   cloth->initial_state(y0);
@@ -243,8 +245,9 @@ TEST_CASE(
   // default sparse kind factors the symmetric positive definite velocity
   // system by Cholesky; BiCGSTAB with the multigrid solves the same system
   // to |S dv - r| <= 1e-12 |r|.  cond(S) <= 1 + (w_max h)^2 ~ 4e5
-  // (w_max ~ 63000 1/s), |dv| <= 55 m/s as in the test above, so the
-  // positions differ by under 1e-2 x 4e5 x 1e-12 x 55 ~ 2e-10 m a step.
+  // (w_max ~ 63000 1/s), |dv|_2 <= sqrt(3066) x 1 m/s ~ 55 m/s (each
+  // velocity changes by under 1 m/s a step), so the positions differ by
+  // under 1e-2 x 4e5 x 1e-12 x 55 ~ 2e-10 m a step.
   const auto cloth = load("stiff_cloth_5e6");
   std::vector<std::vector<double>> finals;
   for (const char* linear_solver : {"sparse", "iterative"}) {
@@ -322,4 +325,53 @@ TEST_CASE("linearized backward Euler with the definite Jacobian is of order 1",
   INFO("slope " << fit.slope << ", " << fit.note);
   CHECK(fit.points_used == 5);
   CHECK(std::abs(fit.slope - 1.0) <= 0.1);
+}
+
+TEST_CASE(
+    "the sparse kind factors the definite velocity system by Cholesky with equal masses, "
+    "by LU with unequal ones, and both give the dense LU's step",
+    "[numeric][linear][definite]") {
+  // A 2D chain of 40 free particles (160 states, above the dense limit of
+  // 64) below a pinned one, its springs compressed and damped.  S = I - c
+  // M^-1 Cv - c^2 M^-1 Kx is symmetric when the masses are equal (then
+  // Cholesky), not when they differ (then the LU).  One step of dt = 1e-2 by
+  // the sparse kind equals the dense LU's on the same W to round-off:
+  // |S| ~ 1 + c^2 k / m ~ 1e2 here, so 1e-12 m is far above the solves'
+  // error and far below any difference in W.
+  for (const bool equal_masses : {true, false}) {
+    particles::Scene scene;
+    scene.dimension = 2;
+    scene.gravity = Eigen::Vector3d(0.0, -9.8, 0.0);
+    for (int i = 0; i <= 40; ++i) {
+      particles::ParticleSpec p;
+      p.position = Eigen::Vector3d(0.05 * i, -0.001 * i * i, 0.0);
+      p.mass = equal_masses ? 0.1 : 0.1 + 0.01 * (i % 3);
+      p.pinned = i == 0;
+      scene.particles.push_back(p);
+    }
+    for (std::size_t i = 0; i < 40; ++i) {
+      const double distance =
+          (scene.particles[i + 1].position - scene.particles[i].position).norm();
+      scene.springs.push_back({i, i + 1, 100.0, 1.2 * distance, 0.2});
+    }
+    const auto chain = particles::make_particle_system(scene);
+    std::vector<std::vector<double>> finals;
+    for (const char* linear_solver : {"sparse", "dense"}) {
+      std::vector<double> y(chain->dimension());
+      chain->initial_state(y);
+      SolveOptions options;
+      options.dt = 1e-2;
+      options.settings = {{"jacobian", "definite"}, {"linear_solver", linear_solver}};
+      const SolveResult r =
+          make_method("linearized-backward-euler")->integrate(*chain, 0.0, 1e-2, y, options);
+      REQUIRE(r.status == SolveStatus::ok);
+      INFO(r.statistics.jacobian_source);
+      if (std::string(linear_solver) == "sparse")
+        CHECK(r.statistics.jacobian_source == std::string("analytic, definite form (sparse ") +
+                                                  (equal_masses ? "Cholesky" : "LU") +
+                                                  ", velocity system)");
+      finals.push_back(y);
+    }
+    CHECK(position_gap(*chain, finals[0], finals[1]) <= 1e-12);
+  }
 }

@@ -155,7 +155,9 @@ TEST_CASE("the definite Jacobian keeps J's pattern and makes the velocity system
           1e-13 * definite.cwiseAbs().maxCoeff());
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> of_definite(
         0.5 * (definite + definite.transpose()));
-    CHECK(of_definite.eigenvalues().minCoeff() >= least_mass * (1.0 - 1e-9));
+    // The eigensolver's error is about n eps |M S|
+    const double slack = 1e-13 * static_cast<double>(definite.rows()) * definite.norm();
+    CHECK(of_definite.eigenvalues().minCoeff() >= least_mass - slack);
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> of_exact(0.5 *
                                                                   (exact + exact.transpose()));
     if (of_exact.eigenvalues().minCoeff() < 0.0) exact_indefinite = true;
@@ -181,4 +183,40 @@ TEST_CASE("the definite Jacobian is the exact one where springs are stretched an
   system->definite_sparse_jacobian(0.0, y, W);
   CHECK(W.column == J.column);
   CHECK(W.value == J.value);
+}
+
+TEST_CASE("the definite Jacobian keeps a compressed spring's stiffness along it",
+          "[numeric][particles][jacobian]") {
+  // One free particle of 2 kg at (1, 0), a spring of k = 10 N/m and rest
+  // length 2 m to a pinned one at the origin (compressed to half), in 2D.
+  // K = k [(1 - l/L) I + (l/L) d d^T] = diag(10, -10) with d = (1, 0), so
+  // the exact da/dx = -K/m = diag(-5, 5); the definite form keeps k d d^T
+  // along d and drops the cross term: diag(-5, 0).
+  Scene scene;
+  scene.dimension = 2;
+  scene.particles.resize(2);
+  scene.particles[0].pinned = true;
+  scene.particles[1].position = Eigen::Vector3d(1.0, 0.0, 0.0);
+  scene.particles[1].mass = 2.0;
+  scene.springs.push_back({0, 1, 10.0, 2.0, 0.0});
+  const auto system = make_particle_system(scene);
+  REQUIRE(system->dimension() == 4);
+  std::vector<double> y(4), exact(16), definite(16);
+  system->initial_state(y);
+  system->jacobian(0.0, y, exact);
+  SparseMatrixCsr W;
+  system->definite_sparse_jacobian(0.0, y, W);
+  for (std::size_t r = 0; r < W.rows; ++r)
+    for (std::size_t k = W.row_start[r]; k < W.row_start[r + 1]; ++k)
+      definite[r * 4 + W.column[k]] += W.value[k];
+  // Rows 2, 3 are the acceleration; columns 0, 1 the position
+  CHECK(exact[2 * 4 + 0] == Approx(-5.0));
+  CHECK(exact[3 * 4 + 1] == Approx(5.0));
+  CHECK(definite[2 * 4 + 0] == Approx(-5.0));
+  CHECK(definite[3 * 4 + 1] == 0.0);
+  CHECK(definite[2 * 4 + 1] == 0.0);
+  CHECK(definite[3 * 4 + 0] == 0.0);
+  // x' = v is kept
+  CHECK(definite[0 * 4 + 2] == 1.0);
+  CHECK(definite[1 * 4 + 3] == 1.0);
 }
