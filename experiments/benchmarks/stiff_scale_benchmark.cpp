@@ -178,8 +178,14 @@ void run_sweep(const std::string& folder) {
                 << p.derivative << " ms, J " << p.jacobian << " ms, assembly + "
                 << (definite ? "Cholesky " : "LU ") << p.factor << " ms, solve " << p.solve
                 << " ms, the rest (not broken down: the first step's ordering of the unknowns "
-                   "shared over ten, the method's setup, the step's vectors) "
-                << p.whole - parts << " ms\n";
+                   "shared over ten, the method's setup, the step's vectors) ";
+      // The parts are timed apart on a warm solver: under noise they can add
+      // up to more than the whole, and a negative rest would mislead
+      if (p.whole >= parts)
+        std::cout << p.whole - parts << " ms\n";
+      else
+        std::cout << "below the timing noise: the parts, timed apart, add up to " << parts - p.whole
+                  << " ms more than the whole\n";
     }
 }
 

@@ -19,24 +19,36 @@
 
 namespace stepwise::particles {
 
-// The blocks df_a/dq_b (q = p or v) of the force Jacobian as scalar triplets;
-// the system scales row a by 1/m_a and adds the rows of p' = v.
+// The blocks df_a/dq_b (q = p or v) of the force Jacobian, D x D each: where
+// each goes, and its values row by row.  The system scales row a by 1/m_a and
+// adds the rows of p' = v.  A block costs its D^2 values and one place, so a
+// Jacobian of springs, which keeps its places from step to step, is written
+// and compared at a ninth of the cost of scalar triplets.
 template <int D>
 class JacobianBlocks {
  public:
-  struct Entry {
-    std::size_t row, column;  // force component D a + i, state component D b + j (+ offset)
-    double value;
+  // Block (row, column): the force on free particle `row`, against state block
+  // `column` (the position of particle b is block b, its velocity block
+  // free_count + b)
+  struct Place {
+    std::uint32_t row, column;
+    bool operator==(const Place&) const = default;
   };
 
-  void clear() { entries_.clear(); }
-  const std::vector<Entry>& entries() const { return entries_; }
+  void clear() {
+    places_.clear();
+    values_.clear();
+  }
+  const std::vector<Place>& places() const { return places_; }
+  // D^2 values per place, row-major
+  const std::vector<double>& values() const { return values_; }
 
   // df_a/dq_b += G; q is the velocity (else the position) of b.
   void add(std::size_t a, std::size_t b, bool velocity, const Mat<D>& G) {
+    places_.push_back({static_cast<std::uint32_t>(a),
+                       static_cast<std::uint32_t>((velocity ? free_count_ : 0) + b)});
     for (int i = 0; i < D; ++i)
-      for (int j = 0; j < D; ++j)
-        entries_.push_back({D * a + i, (velocity ? column_offset_ : 0) + D * b + j, G(i, j)});
+      for (int j = 0; j < D; ++j) values_.push_back(G(i, j));
   }
   // A pair force (f_b = -f_a) whose f_a depends on q_b - q_a, with G = df_a/dq_b:
   //   df_a/dq_b = G, df_a/dq_a = -G, df_b/dq_a = G, df_b/dq_b = -G.
@@ -49,16 +61,18 @@ class JacobianBlocks {
   // A force on a from a pinned partner, G = df_a/dq_partner: only df_a/dq_a = -G remains.
   void add_anchored(std::size_t a, bool velocity, const Mat<D>& G) { add(a, a, velocity, -G); }
 
-  void set_column_offset(std::size_t offset) { column_offset_ = offset; }
+  // The free particles: where the velocity blocks start
+  void set_free_count(std::size_t free_count) { free_count_ = free_count; }
   // The definite form (OdeSystem::definite_sparse_jacobian): the same
-  // entries, without the terms that make the velocity system indefinite
+  // places, without the terms that make the velocity system indefinite
   void set_definite(bool definite) { definite_ = definite; }
   bool definite() const { return definite_; }
 
  private:
-  std::vector<Entry> entries_;
+  std::vector<Place> places_;
+  std::vector<double> values_;
   bool definite_ = false;
-  std::size_t column_offset_ = 0;  // where the velocities start in y
+  std::size_t free_count_ = 0;
 };
 
 template <int D>

@@ -177,58 +177,47 @@ class ParticleSystemD final : public ParticleSystem {
     const ConstPointsView<D> x = positions<D>(y), v = velocities<D>(y);
     const std::size_t n = dimension(), half = second_order_size();
     blocks_.clear();
-    blocks_.set_column_offset(half);
+    blocks_.set_free_count(inverse_m_.size());
     blocks_.set_definite(definite);
     for (const auto& effect : effects_) effect->add_jacobian(x, v, blocks_);
-    const auto& entries = blocks_.entries();
-    if (pattern_row_start_.size() != n + 1 || !same_places(entries)) assemble_pattern(n, half);
+    const auto& places = blocks_.places();
+    if (pattern_row_start_.size() != n + 1 || places != pattern_places_) assemble_pattern(n, half);
     J.rows = J.cols = n;
     J.row_start = pattern_row_start_;
     J.column = pattern_column_;
     J.value.assign(J.column.size(), 0.0);
     for (std::size_t r = 0; r < half; ++r) J.value[J.row_start[r] + 1] = 1.0;  // p' = v
-    for (std::size_t k = 0; k < sorted_source_.size(); ++k) {
-      const std::size_t e = sorted_source_[k];
-      if (e != diagonal)
-        J.value[sorted_slot_[k]] += entries[e].value * inverse_m_[entries[e].row / D];
+    // Row i of block k, times 1/m_a, into the D slots from block_offset_[k] of
+    // J's row half + D a + i; each slot's terms in the blocks' order
+    const double* value = blocks_.values().data();
+    for (std::size_t k = 0; k < places.size(); ++k) {
+      const std::size_t a = places[k].row;
+      const double w = inverse_m_[a];
+      for (int i = 0; i < D; ++i, value += D) {
+        double* slot = J.value.data() + J.row_start[half + D * a + i] + block_offset_[k];
+        for (int j = 0; j < D; ++j) slot[j] += value[j] * w;
+      }
     }
   }
 
-  // Are the entries where the last pattern's were?
-  bool same_places(const std::vector<typename JacobianBlocks<D>::Entry>& entries) const {
-    if (entries.size() != pattern_places_.size()) return false;
-    for (std::size_t e = 0; e < entries.size(); ++e)
-      if (entries[e].row != pattern_places_[e].first ||
-          entries[e].column != pattern_places_[e].second)
-        return false;
-    return true;
-  }
-
-  // J's pattern from the entries: sorted by (row, column), repeated ones added
-  // up.  Every row keeps its diagonal entry, zero or not: implicit solvers form
-  // I - gamma J in place only when the diagonal is already in the pattern.
-  // Bucket by row first (counting sort), then sort each short row by column
-  // (ties by entry, so the order of the additions is fixed).
+  // J's pattern from the blocks' places: particle a's column blocks, sorted
+  // and distinct, each spread over D columns in each of a's D rows.  Every row
+  // keeps its diagonal entry, zero or not: implicit solvers form I - gamma J
+  // in place only when the diagonal is already in the pattern (a lone zero
+  // where no block holds a's own velocity).
   void assemble_pattern(std::size_t n, std::size_t half) const {
-    const auto& entries = blocks_.entries();
-    pattern_places_.resize(entries.size());
-    for (std::size_t e = 0; e < entries.size(); ++e)
-      pattern_places_[e] = {entries[e].row, entries[e].column};
-    row_fill_.assign(n + 1, 0);
-    for (const auto& e : entries) ++row_fill_[half + e.row + 1];
-    for (std::size_t r = half; r < n; ++r) ++row_fill_[r + 1];
-    for (std::size_t r = 0; r < n; ++r) row_fill_[r + 1] += row_fill_[r];
-    triplets_.resize(row_fill_[n]);
+    const auto& places = blocks_.places();
+    const std::size_t free_count = inverse_m_.size();
+    pattern_places_ = places;
+    // Bucket the blocks by row (counting sort), then sort each short row by column
+    row_fill_.assign(free_count + 1, 0);
+    for (const auto& p : places) ++row_fill_[p.row + 1];
+    for (std::size_t a = 0; a < free_count; ++a) row_fill_[a + 1] += row_fill_[a];
+    by_row_.resize(places.size());
     row_next_.assign(row_fill_.begin(), row_fill_.end() - 1);
-    for (std::size_t e = 0; e < entries.size(); ++e)
-      triplets_[row_next_[half + entries[e].row]++] = {half + entries[e].row, entries[e].column, e};
-    for (std::size_t r = half; r < n; ++r) triplets_[row_next_[r]++] = {r, r, diagonal};
-    for (std::size_t r = half; r < n; ++r)
-      std::sort(triplets_.begin() + static_cast<std::ptrdiff_t>(row_fill_[r]),
-                triplets_.begin() + static_cast<std::ptrdiff_t>(row_fill_[r + 1]),
-                [](const Triplet& a, const Triplet& b) {
-                  return a.column != b.column ? a.column < b.column : a.source < b.source;
-                });
+    for (std::size_t k = 0; k < places.size(); ++k)
+      by_row_[row_next_[places[k].row]++] = static_cast<std::uint32_t>(k);
+    block_offset_.resize(places.size());
     pattern_row_start_.assign(n + 1, 0);
     pattern_column_.clear();
     // Rows of p' = v: the zero diagonal, and 1 at the matching velocity
@@ -237,18 +226,32 @@ class ParticleSystemD final : public ParticleSystem {
       pattern_column_.push_back(half + r);
       pattern_row_start_[r + 1] = pattern_column_.size();
     }
-    sorted_source_.resize(triplets_.size());
-    sorted_slot_.resize(triplets_.size());
-    std::size_t k = 0;
-    for (std::size_t r = half; r < n; ++r) {
-      for (; k < triplets_.size() && triplets_[k].row == r; ++k) {
-        if (pattern_column_.size() == pattern_row_start_[r] ||
-            pattern_column_.back() != triplets_[k].column)
-          pattern_column_.push_back(triplets_[k].column);
-        sorted_source_[k] = triplets_[k].source;
-        sorted_slot_[k] = pattern_column_.size() - 1;
+    for (std::size_t a = 0; a < free_count; ++a) {
+      const auto begin = by_row_.begin() + static_cast<std::ptrdiff_t>(row_fill_[a]);
+      const auto end = by_row_.begin() + static_cast<std::ptrdiff_t>(row_fill_[a + 1]);
+      std::sort(begin, end, [&](std::uint32_t p, std::uint32_t q) {
+        return places[p].column < places[q].column;
+      });
+      const std::size_t own = free_count + a;  // the block of a's velocity
+      for (int i = 0; i < D; ++i) {
+        const std::size_t row = half + D * a + i, start = pattern_column_.size();
+        bool diagonal_placed = false;
+        const auto place_diagonal = [&](std::size_t next_block) {
+          if (diagonal_placed || next_block < own) return;
+          if (next_block > own) pattern_column_.push_back(row);  // a lone zero
+          diagonal_placed = true;
+        };
+        for (auto k = begin; k != end; ++k) {
+          const std::size_t column = places[*k].column;
+          if (k == begin || places[*(k - 1)].column != column) {
+            place_diagonal(column);
+            for (int j = 0; j < D; ++j) pattern_column_.push_back(D * column + j);
+          }
+          block_offset_[*k] = static_cast<std::uint32_t>(pattern_column_.size() - D - start);
+        }
+        place_diagonal(std::numeric_limits<std::size_t>::max());
+        pattern_row_start_[row + 1] = pattern_column_.size();
       }
-      pattern_row_start_[r + 1] = pattern_column_.size();
     }
   }
 
@@ -312,13 +315,6 @@ class ParticleSystemD final : public ParticleSystem {
         std::move(walls), options.contact_search));
   }
 
-  // An entry of J in the making: where it goes, and which of the blocks'
-  // entries it is (diagonal: the zero that keeps every diagonal in the pattern)
-  struct Triplet {
-    std::size_t row, column, source;
-  };
-  static constexpr std::size_t diagonal = std::numeric_limits<std::size_t>::max();
-
   std::string name_;
   std::vector<std::uint32_t> free_index_;           // scene particle -> free particle (or not_free)
   std::vector<double> m_, inverse_m_;               // per free particle
@@ -329,13 +325,13 @@ class ParticleSystemD final : public ParticleSystem {
   std::vector<std::unique_ptr<Effect<D>>> effects_;
   std::vector<std::string> effect_names_;
   mutable JacobianBlocks<D> blocks_;
-  mutable std::vector<Triplet> triplets_;
-  mutable std::vector<std::size_t> row_fill_, row_next_;  // row starts of triplets_, fill cursors
-  // The pattern of the last assembly: where the blocks' entries were, J's
-  // rows and columns, and for each sorted triplet its entry and its slot in J
-  mutable std::vector<std::pair<std::size_t, std::size_t>> pattern_places_;
+  // The pattern of the last assembly: the blocks' places, J's rows and
+  // columns, and each block's offset in its rows.  While building it: the
+  // blocks bucketed by row, and the bucket starts and fill cursors.
+  mutable std::vector<typename JacobianBlocks<D>::Place> pattern_places_;
   mutable std::vector<std::size_t> pattern_row_start_, pattern_column_;
-  mutable std::vector<std::size_t> sorted_source_, sorted_slot_;
+  mutable std::vector<std::uint32_t> block_offset_, by_row_;
+  mutable std::vector<std::size_t> row_fill_, row_next_;
 };
 
 }  // namespace

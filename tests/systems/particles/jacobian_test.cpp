@@ -68,6 +68,11 @@ TEST_CASE("the analytic sparse Jacobian matches central differences on random sc
       if (k > J.row_start[r]) CHECK(J.column[k - 1] < J.column[k]);  // sorted, no repeats
       analytic[r * n + J.column[k]] = J.value[k];
     }
+  // Every row holds its diagonal, zero or not (implicit solvers form I - g J in place)
+  for (std::size_t r = 0; r < n; ++r)
+    CHECK(std::binary_search(J.column.begin() + static_cast<std::ptrdiff_t>(J.row_start[r]),
+                             J.column.begin() + static_cast<std::ptrdiff_t>(J.row_start[r + 1]),
+                             r));
   // The dense Jacobian of the interface is the same matrix
   std::vector<double> dense(n * n);
   system->jacobian(0.0, y, dense);
@@ -94,6 +99,38 @@ TEST_CASE("the analytic sparse Jacobian matches central differences on random sc
   CHECK(difference <= 1e-7 * largest);
   // The scene has contacts, so the collision blocks were checked too
   CHECK(system->energy(y).collision > 0.0);
+}
+
+TEST_CASE("a Jacobian filled into the last pattern has the bits of a fresh assembly",
+          "[unit][particles][jacobian]") {
+  // The system keeps the places of the last assembly and, while the effects'
+  // blocks fall at the same places (springs; the same contacts), adds the
+  // values into their slots in the same order: J must not depend on which
+  // path built it.  New velocities keep the contacts; a move of the
+  // positions changes them, and the pattern with them.
+  const int dimension = GENERATE(2, 3);
+  const Scene scene = random_scene(dimension, 4);
+  const auto reused = make_particle_system(scene);
+  const std::size_t n = reused->dimension(), half = reused->second_order_size();
+  std::vector<double> y(n);
+  reused->initial_state(y);
+  SparseMatrixCsr J_first, J_reused, J_fresh;
+  reused->sparse_jacobian(0.0, y, J_first);
+  const auto same = [](const SparseMatrixCsr& a, const SparseMatrixCsr& b) {
+    return a.rows == b.rows && a.row_start == b.row_start && a.column == b.column &&
+           a.value == b.value;
+  };
+  for (const bool move_positions : {false, true}) {
+    for (std::size_t i = move_positions ? 0 : half; i < n; ++i)
+      y[i] += 0.3 * std::sin(1.7 * static_cast<double>(i));
+    reused->sparse_jacobian(0.0, y, J_reused);
+    make_particle_system(scene)->sparse_jacobian(0.0, y, J_fresh);
+    INFO("positions moved: " << move_positions);
+    CHECK(same(J_reused, J_fresh));
+    CHECK(J_reused.value != J_first.value);
+  }
+  // The move changed the contacts, so the second comparison was of a new pattern
+  CHECK(J_reused.column != J_first.column);
 }
 
 namespace {
