@@ -13,6 +13,7 @@ add_library(stepwise_own_methods
   verlet.cpp
   dopri5.cpp
   linear/bicgstab.cpp
+  linear/conjugate_gradient.cpp
   linear/algebraic_multigrid.cpp
   linear/shifted_linear_solver.cpp
   implicit_stage.cpp

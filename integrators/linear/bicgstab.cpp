@@ -17,19 +17,30 @@ void JacobiPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) c
   z = inverse_diagonal_.cwiseProduct(r);
 }
 
+double KrylovOutcome::start(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  x.setZero(b.size());
+  const double b_norm = b.norm();
+  if (b_norm == 0.0) converged = true;
+  return std::isfinite(b_norm) ? b_norm : 0.0;
+}
+
+void KrylovOutcome::judge(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
+                          const Eigen::VectorXd& x, double b_norm, double tolerance,
+                          Eigen::VectorXd& r) {
+  r = b;
+  r.noalias() -= A * x;
+  relative_residual = r.norm() / b_norm;
+  converged = relative_residual <= tolerance;
+}
+
 Bicgstab::Outcome Bicgstab::solve(const Eigen::SparseMatrix<double>& A, const Preconditioner& K,
                                   const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                                   int max_iterations) {
   const Eigen::Index n = b.size();
   for (Eigen::VectorXd* work : {&r_, &r_hat_, &p_, &v_, &s_, &t_, &y_, &z_}) work->resize(n);
-  x.setZero(n);
   Outcome outcome;
-  const double b_norm = b.norm();
-  if (b_norm == 0.0) {
-    outcome.converged = true;
-    return outcome;
-  }
-  if (!std::isfinite(b_norm)) return outcome;
+  const double b_norm = outcome.start(b, x);
+  if (b_norm == 0.0) return outcome;
   const double limit = tolerance * b_norm;
   constexpr double breakdown =
       std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon();
@@ -69,11 +80,7 @@ Bicgstab::Outcome Bicgstab::solve(const Eigen::SparseMatrix<double>& A, const Pr
       rho = rho_next;
       p_ = r_ + beta * (p_ - omega * v_);
     }
-    // The recurrence's r drifts from b - A x by round-off: judge by the true residual
-    r_ = b;
-    r_.noalias() -= A * x;
-    outcome.relative_residual = r_.norm() / b_norm;
-    outcome.converged = outcome.relative_residual <= tolerance;
+    outcome.judge(A, b, x, b_norm, tolerance, r_);
     if (outcome.converged || !std::isfinite(outcome.relative_residual) ||
         outcome.iterations >= max_iterations)
       break;

@@ -35,13 +35,24 @@ class JacobiPreconditioner final : public Preconditioner {
   Eigen::VectorXd inverse_diagonal_;
 };
 
+// What a Krylov solve ended with
+struct KrylovOutcome {
+  bool converged = false;
+  int iterations = 0;
+  double relative_residual = 0.0;  // |b - A x| / |b|
+
+  // The start of a solve from x = 0: sets x = 0 and returns |b|, or 0 when
+  // the solve is already over (b = 0: converged; b not finite: not)
+  double start(const Eigen::VectorXd& b, Eigen::VectorXd& x);
+  // The end: a recurrence's residual drifts from b - A x by round-off, so
+  // judge by the true one (r: work space)
+  void judge(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
+             const Eigen::VectorXd& x, double b_norm, double tolerance, Eigen::VectorXd& r);
+};
+
 class Bicgstab {
  public:
-  struct Outcome {
-    bool converged = false;
-    int iterations = 0;
-    double relative_residual = 0.0;  // |b - A x| / |b|
-  };
+  using Outcome = KrylovOutcome;
 
   // Solve A x = b from x = 0 to |b - A x| <= tolerance |b|, at most
   // max_iterations iterations.

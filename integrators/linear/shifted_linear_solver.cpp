@@ -9,6 +9,7 @@
 
 #include "algebraic_multigrid.hpp"
 #include "bicgstab.hpp"
+#include "conjugate_gradient.hpp"
 #include "integrators/fixed_step_method.hpp"
 #include "integrators/solve_support.hpp"
 
@@ -53,10 +54,15 @@ struct ShiftedLinearSolver::Sparse {
   JacobiPreconditioner jacobi;
   AlgebraicMultigrid multigrid;
   Bicgstab krylov;
+  ConjugateGradient cg;
+  // The last assembly gave a symmetric definite M (the definite form's
+  // velocity system with equal masses): Cholesky, or CG, solve it
+  bool symmetric = false;
   Eigen::VectorXd r, z;  // M z = r
-  // lu_factorizations counts the direct ones, Cholesky's among them
+  // lu_factorizations counts the direct ones, Cholesky's among them;
+  // krylov_setups the preconditioners set up, cg_setups those for CG
   std::uint64_t krylov_iterations = 0, lu_fallbacks = 0, lu_factorizations = 0,
-                cholesky_factorizations = 0;
+                cholesky_factorizations = 0, krylov_setups = 0, cg_setups = 0;
 };
 
 ShiftedLinearSolver::ShiftedLinearSolver() = default;
@@ -178,12 +184,15 @@ void ShiftedLinearSolver::factor(const OdeSystem& system, double t, std::span<co
   s.half = is_second_order(s.J, system.second_order_size()) ? system.second_order_size() : 0;
   factored_ = Factored::none;
   assemble(c);
+  note_pattern();
   if (kind_ == Kind::iterative) {
     if (lu_factorizations_left_ > 0) {
       --lu_factorizations_left_;
     } else if (preconditioner_ == PreconditionerKind::multigrid ? s.multigrid.setup(s.M, s.block)
                                                                 : s.jacobi.setup(s.M)) {
       factored_ = Factored::krylov;
+      ++s.krylov_setups;
+      if (s.symmetric) ++s.cg_setups;
       return;
     } else {  // a zero diagonal entry or a singular coarse matrix
       ++s.lu_fallbacks;
@@ -290,9 +299,13 @@ bool is_symmetric(const Eigen::SparseMatrix<double>& M, const std::vector<Eigen:
 
 }  // namespace
 
-void ShiftedLinearSolver::factor_sparse_lu() {
+// The analyses (orderings, the mirror slots) hold for the pattern they were
+// made for: forget them when J's pattern changed (contacts).  Then: is M
+// symmetric?  The definite form's velocity system is symmetric positive
+// definite when the masses are equal (M S = M - c C - c^2 K is for any
+// masses), and then Cholesky, or CG with the multigrid, solves it.
+void ShiftedLinearSolver::note_pattern() {
   Sparse& s = *sparse_;
-  // Order the unknowns again only when the pattern changed (contacts)
   if (s.J.row_start != s.pattern_rows || s.J.column != s.pattern_columns ||
       s.half != s.pattern_half) {
     s.pattern_rows = s.J.row_start;
@@ -300,14 +313,19 @@ void ShiftedLinearSolver::factor_sparse_lu() {
     s.pattern_half = s.half;
     s.lu_analyzed = s.cholesky_analyzed = s.mirror_ready = false;
   }
-  // The definite form's velocity system is symmetric positive definite when
-  // the masses are equal (M S = M - c C - c^2 K is for any masses): its
-  // Cholesky factor costs about half the LU (lower triangle only, no pivoting)
-  if (definite_ && s.half > 0 && !s.mirror_ready) {
+  s.symmetric = false;
+  if (!definite_ || s.half == 0) return;
+  if (!s.mirror_ready) {
     s.mirror = mirror_slots(s.M);
     s.mirror_ready = true;
   }
-  if (definite_ && s.half > 0 && is_symmetric(s.M, s.mirror)) {
+  s.symmetric = is_symmetric(s.M, s.mirror);
+}
+
+void ShiftedLinearSolver::factor_sparse_lu() {
+  Sparse& s = *sparse_;
+  // Cholesky's factor costs about half the LU (lower triangle only, no pivoting)
+  if (s.symmetric) {
     if (!s.cholesky_analyzed) {
       s.cholesky.analyzePattern(s.M);
       s.cholesky_analyzed = true;
@@ -359,7 +377,11 @@ std::string ShiftedLinearSolver::description() const {
     case Kind::iterative:
       break;
   }
-  std::string text = source + " (BiCGSTAB, ";
+  const std::uint64_t cg = sparse_ ? sparse_->cg_setups : 0,
+                      krylov = sparse_ ? sparse_->krylov_setups : 0;
+  std::string text = source + (cg == 0        ? " (BiCGSTAB, "
+                               : cg == krylov ? " (CG, "
+                                              : " (CG and BiCGSTAB, ");
   text += preconditioner_ == PreconditionerKind::multigrid ? "multigrid" : "Jacobi";
   text += velocity;
   text += ": ";
@@ -401,9 +423,13 @@ void ShiftedLinearSolver::solve(std::span<const double> b, std::span<double> x) 
     const Preconditioner& K = preconditioner_ == PreconditionerKind::multigrid
                                   ? static_cast<const Preconditioner&>(s.multigrid)
                                   : s.jacobi;
-    const Bicgstab::Outcome outcome = s.krylov.solve(
-        s.M, K, s.r, s.z, krylov_tolerance_,
-        preconditioner_ == PreconditionerKind::multigrid ? multigrid_budget : jacobi_budget);
+    // A CG iteration costs half a BiCGSTAB one: twice the iterations, the same work
+    const int budget =
+        (preconditioner_ == PreconditionerKind::multigrid ? multigrid_budget : jacobi_budget) *
+        (s.symmetric ? 2 : 1);
+    const KrylovOutcome outcome = s.symmetric
+                                      ? s.cg.solve(s.M, K, s.r, s.z, krylov_tolerance_, budget)
+                                      : s.krylov.solve(s.M, K, s.r, s.z, krylov_tolerance_, budget);
     s.krylov_iterations += static_cast<std::uint64_t>(outcome.iterations);
     if (!outcome.converged) {
       ++s.lu_fallbacks;

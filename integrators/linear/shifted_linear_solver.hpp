@@ -33,7 +33,11 @@
 // need many more iterations: a solve that has not converged after 100 (with
 // Jacobi: 500) falls back to the sparse LU (or Cholesky, as above) of the
 // same system, which the next 8 factorizations keep before the Krylov solver
-// is tried again.
+// is tried again.  The definite form's velocity system (setting jacobian =
+// definite), where it is symmetric (equal masses), is symmetric positive
+// definite: the sparse kind factors it by Cholesky, and the iterative kind
+// solves it by CG (conjugate_gradient.hpp) with the same multigrid, whose
+// V-cycle is symmetric (R = P^T, as many Jacobi sweeps after as before).
 
 #include <memory>
 #include <span>
@@ -73,7 +77,8 @@ class ShiftedLinearSolver {
   std::uint64_t solves() const { return solves_; }
   std::uint64_t krylov_iterations() const;
   std::uint64_t lu_fallbacks() const;
-  // "analytic (BiCGSTAB, multigrid, velocity system: 812 iterations)" and the like
+  // "analytic (BiCGSTAB, multigrid, velocity system: 812 iterations)" and the
+  // like ("CG" where the definite form's system was symmetric)
   std::string description() const;
 
   // Iterations before the LU takes over: a multigrid iteration costs about
@@ -85,6 +90,7 @@ class ShiftedLinearSolver {
   struct Dense;
   struct Sparse;
   void assemble(double c);
+  void note_pattern();
   void factor_sparse_lu();
   std::string direct_factorizations() const;
   Kind kind_ = Kind::dense;

@@ -239,11 +239,11 @@ TEST_CASE(
 
 TEST_CASE(
     "the definite velocity system is factored by Cholesky, and its steps are "
-    "BiCGSTAB's on the same system",
+    "CG's on the same system",
     "[numeric][linear][hard][definite]") {
   // Five steps of 1e-2 s on the k = 5e6 cloth with jacobian = definite: the
   // default sparse kind factors the symmetric positive definite velocity
-  // system by Cholesky; BiCGSTAB with the multigrid solves the same system
+  // system by Cholesky; CG with the multigrid solves the same system
   // to |S dv - r| <= 1e-12 |r|.  cond(S) <= 1 + (w_max h)^2 ~ 4e5
   // (w_max ~ 63000 1/s), |dv|_2 <= sqrt(3066) x 1 m/s ~ 55 m/s (each
   // velocity changes by under 1 m/s a step), so the positions differ by
@@ -264,7 +264,8 @@ TEST_CASE(
     if (std::string(linear_solver) == "sparse")
       CHECK(used == "analytic, definite form (sparse Cholesky, velocity system)");
     else
-      CHECK(used.find("fallback") == std::string::npos);
+      CHECK(used.starts_with("analytic, definite form (CG, multigrid, velocity system: "));
+    CHECK(used.find("fallback") == std::string::npos);
     finals.push_back(y);
   }
   CHECK(position_gap(*cloth, finals[1], finals[0]) <= 5 * 2e-10);

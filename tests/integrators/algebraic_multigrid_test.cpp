@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "integrators/linear/bicgstab.hpp"
+#include "integrators/linear/conjugate_gradient.hpp"
 
 using namespace stepwise;
 using Matrix = AlgebraicMultigrid::Matrix;
@@ -90,6 +91,63 @@ TEST_CASE("BiCGSTAB's iterations stay flat with the multigrid and grow with N un
   CHECK(jacobi_iterations[1] >= 3 * jacobi_iterations[0]);
   CHECK(multigrid_iterations[1] <= multigrid_iterations[0] + 3);
   CHECK(multigrid_iterations[1] <= 15);
+}
+
+TEST_CASE("the multigrid V-cycle is symmetric, and CG with it solves the Laplacian in flat counts",
+          "[numeric][linear][multigrid]") {
+  // CG needs a symmetric positive definite preconditioner: with R = P^T, an
+  // exact coarsest solve and as many damped Jacobi sweeps after the coarse
+  // correction as before, the V-cycle V is symmetric, (u, V w) = (V u, w) to
+  // round-off (|V| ~ 1 on the Laplacian, so 1e-12 of |u| |w| is far above
+  // the sums' error and far below any asymmetry of the cycle's parts)
+  std::vector<int> multigrid_iterations, jacobi_iterations;
+  ConjugateGradient cg;
+  for (const int N : {32, 128}) {
+    const Matrix A = laplacian(N);
+    AlgebraicMultigrid multigrid;
+    JacobiPreconditioner jacobi;
+    REQUIRE(multigrid.setup(A));
+    REQUIRE(jacobi.setup(A));
+    const Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0).array().sin();
+    const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(A.rows(), 0.0, 7.0).array().cos();
+    Eigen::VectorXd Vu, Vw;
+    multigrid.apply(u, Vu);
+    multigrid.apply(w, Vw);
+    CHECK(std::abs(u.dot(Vw) - Vu.dot(w)) <= 1e-12 * u.norm() * w.norm());
+    CHECK(u.dot(Vu) > 0.0);
+    const Eigen::VectorXd b = Eigen::VectorXd::Ones(A.rows());
+    for (const Preconditioner* K : {static_cast<const Preconditioner*>(&multigrid),
+                                    static_cast<const Preconditioner*>(&jacobi)}) {
+      Eigen::VectorXd x;
+      const ConjugateGradient::Outcome outcome = cg.solve(A, *K, b, x, 1e-10, 1000);
+      REQUIRE(outcome.converged);
+      CHECK((A * x - b).norm() <= 1e-10 * b.norm());
+      (K == &multigrid ? multigrid_iterations : jacobi_iterations).push_back(outcome.iterations);
+    }
+  }
+  INFO("multigrid " << multigrid_iterations[0] << " -> " << multigrid_iterations[1] << ", Jacobi "
+                    << jacobi_iterations[0] << " -> " << jacobi_iterations[1]);
+  // As for BiCGSTAB above: Jacobi's count follows sqrt(cond) ~ N, the multigrid's hardly moves
+  CHECK(jacobi_iterations[1] >= 3 * jacobi_iterations[0]);
+  CHECK(multigrid_iterations[1] <= multigrid_iterations[0] + 5);
+}
+
+TEST_CASE("CG stops, not converged, where the matrix is not definite", "[numeric][linear]") {
+  // A = -diag(1, 2, 3), b = 1: the first curvature (p, A p) = -6 < 0, so
+  // A is not positive definite and CG's step would climb, not descend
+  Matrix A(3, 3);
+  for (int i = 0; i < 3; ++i) A.insert(i, i) = -(i + 1.0);
+  Matrix I(3, 3);
+  I.setIdentity();
+  JacobiPreconditioner identity;
+  REQUIRE(identity.setup(I));
+  ConjugateGradient cg;
+  Eigen::VectorXd x;
+  const ConjugateGradient::Outcome outcome =
+      cg.solve(A, identity, Eigen::Vector3d::Ones(), x, 1e-12, 100);
+  CHECK_FALSE(outcome.converged);
+  CHECK(outcome.iterations == 1);
+  CHECK(x == Eigen::Vector3d::Zero());
 }
 
 TEST_CASE("BiCGSTAB solves a nonsymmetric system and says when it stops short",

@@ -1,0 +1,39 @@
+#include "conjugate_gradient.hpp"
+
+#include <cmath>
+
+namespace stepwise {
+
+ConjugateGradient::Outcome ConjugateGradient::solve(const Eigen::SparseMatrix<double>& A,
+                                                    const Preconditioner& K,
+                                                    const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                                                    double tolerance, int max_iterations) {
+  const Eigen::Index n = b.size();
+  for (Eigen::VectorXd* work : {&r_, &z_, &p_, &q_}) work->resize(n);
+  Outcome outcome;
+  const double b_norm = outcome.start(b, x);
+  if (b_norm == 0.0) return outcome;
+  const double limit = tolerance * b_norm;
+  r_ = b;
+  K.apply(r_, z_);
+  p_ = z_;
+  double rz = r_.dot(z_);
+  while (outcome.iterations < max_iterations) {
+    ++outcome.iterations;
+    q_.noalias() = A * p_;
+    const double curvature = p_.dot(q_);
+    if (!(curvature > 0.0) || !(rz > 0.0)) break;  // A or K is not definite (or NaN)
+    const double alpha = rz / curvature;
+    x += alpha * p_;
+    r_ -= alpha * q_;
+    if (r_.norm() <= limit) break;
+    K.apply(r_, z_);
+    const double rz_next = r_.dot(z_);
+    p_ = z_ + (rz_next / rz) * p_;
+    rz = rz_next;
+  }
+  outcome.judge(A, b, x, b_norm, tolerance, r_);
+  return outcome;
+}
+
+}  // namespace stepwise
