@@ -10,7 +10,7 @@
 //     multigrid keeps the iterations per solve nearly flat, so its cost grows
 //     about linearly with N^2, where Jacobi's iterations and the LU's fill grow.
 //   - linearized backward Euler with the definite Jacobian (jacobian =
-//     definite) on the same cloths, by Cholesky and by the multigrid;
+//     definite) on the same cloths, by Cholesky and by CG with the multigrid;
 //   - first, the stiffness sweep (stiffness_sweep.hpp: explicit methods at
 //     their stable steps against the linearized form with either Jacobian)
 //     and the profile of one linearized step with either Jacobian;
@@ -105,7 +105,8 @@ STIFF_CLOTH_CASE(linearized_multigrid, "linearized-backward-euler", "iterative",
 STIFF_CLOTH_CASE(linearized_jacobi, "linearized-backward-euler", "iterative", "jacobi");
 STIFF_CLOTH_CASE(linearized_sparse_lu, "linearized-backward-euler", "sparse", "")->Arg(128);
 // The definite form (jacobian = definite): Cholesky of the symmetric positive
-// definite velocity system, or BiCGSTAB with the multigrid on it
+// definite velocity system, or CG with the multigrid on it (its
+// krylov_per_solve counts CG iterations, each half a BiCGSTAB one)
 STIFF_CLOTH_CASE(linearized_definite_cholesky, "linearized-backward-euler", "sparse", "",
                  "definite")
     ->Arg(128);

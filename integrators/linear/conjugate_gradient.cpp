@@ -15,24 +15,35 @@ ConjugateGradient::Outcome ConjugateGradient::solve(const Eigen::SparseMatrix<do
   if (b_norm == 0.0) return outcome;
   const double limit = tolerance * b_norm;
   r_ = b;
-  K.apply(r_, z_);
-  p_ = z_;
-  double rz = r_.dot(z_);
-  while (outcome.iterations < max_iterations) {
-    ++outcome.iterations;
-    q_.noalias() = A * p_;
-    const double curvature = p_.dot(q_);
-    if (!(curvature > 0.0) || !(rz > 0.0)) break;  // A or K is not definite (or NaN)
-    const double alpha = rz / curvature;
-    x += alpha * p_;
-    r_ -= alpha * q_;
-    if (r_.norm() <= limit) break;
+  for (int start = 0; start < 3; ++start) {
+    // (Re)start the recurrence from x with r = b - A x
     K.apply(r_, z_);
-    const double rz_next = r_.dot(z_);
-    p_ = z_ + (rz_next / rz) * p_;
-    rz = rz_next;
+    p_ = z_;
+    double rz = r_.dot(z_);
+    bool definite = true;
+    while (outcome.iterations < max_iterations) {
+      ++outcome.iterations;
+      q_.noalias() = A * p_;
+      const double curvature = p_.dot(q_);
+      if (!(curvature > 0.0) || !(rz > 0.0)) {  // A or K is not definite (or NaN)
+        definite = false;
+        break;
+      }
+      const double alpha = rz / curvature;
+      x += alpha * p_;
+      r_ -= alpha * q_;
+      if (r_.norm() <= limit) break;
+      K.apply(r_, z_);
+      const double rz_next = r_.dot(z_);
+      p_ = z_ + (rz_next / rz) * p_;
+      rz = rz_next;
+    }
+    // r_ becomes the true residual, the next start's
+    outcome.judge(A, b, x, b_norm, tolerance, r_);
+    if (outcome.converged || !definite || !std::isfinite(outcome.relative_residual) ||
+        outcome.iterations >= max_iterations)
+      break;
   }
-  outcome.judge(A, b, x, b_norm, tolerance, r_);
   return outcome;
 }
 

@@ -6,9 +6,11 @@
 //   repeat:  q = A p,  alpha = (r, z) / (p, q),  x += alpha p,  r -= alpha q
 //            z = K^-1 r,  beta = (r_new, z_new) / (r, z),  p = z + beta p
 // until |r| <= tol |b|.  One product with A and one with K^-1 an iteration,
-// half of BiCGSTAB's.  A curvature (p, q) <= 0 or a non-finite one says that A
-// or K is not definite: the solve stops there, not converged.  Its work
-// vectors are sized once.
+// half of BiCGSTAB's.  Where the recurrence's r has drifted from the true
+// b - A x by round-off, it restarts from the true one (at most twice).  A
+// curvature (p, q) <= 0 or a non-finite one says that A or K is not
+// definite: the solve stops there, not converged.  Its work vectors are
+// sized once.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>

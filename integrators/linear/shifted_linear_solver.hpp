@@ -3,8 +3,9 @@
 // Jacobian, J = df/dy at (t, y), then solve A x = b for as many b as needed.
 //   dense:     Eigen's partial-pivoting LU, for small systems;
 //   sparse:    Eigen's SparseLU on the system's sparse Jacobian;
-//   iterative: BiCGSTAB to a relative residual |M z - r| <= 1e-12 |r| of the
-//              system M z = r it solves (setting "linear_rtol").
+//   iterative: BiCGSTAB (CG where M is symmetric, below) to a relative
+//              residual |M z - r| <= 1e-12 |r| of the system M z = r it
+//              solves (setting "linear_rtol").
 // Chosen by size for a system with a sparse Jacobian (dense up to 64 states,
 // sparse up to 50000, iterative above: in stiff_scale_benchmark the LU leads
 // up to the 32 x 32 cloth, on the 64 x 64 one it leads for Newton's
@@ -31,7 +32,7 @@
 // iteration count nearly flat as scenes grow.  Compressed springs make S
 // indefinite (transverse stiffness k (1 - l/L) < 0), and there BiCGSTAB may
 // need many more iterations: a solve that has not converged after 100 (with
-// Jacobi: 500) falls back to the sparse LU (or Cholesky, as above) of the
+// Jacobi: 500; CG twice as many, each half the work) falls back to the sparse LU (or Cholesky, as above) of the
 // same system, which the next 8 factorizations keep before the Krylov solver
 // is tried again.  The definite form's velocity system (setting jacobian =
 // definite), where it is symmetric (equal masses), is symmetric positive

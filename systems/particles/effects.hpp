@@ -21,9 +21,10 @@ namespace stepwise::particles {
 
 // The blocks df_a/dq_b (q = p or v) of the force Jacobian, D x D each: where
 // each goes, and its values row by row.  The system scales row a by 1/m_a and
-// adds the rows of p' = v.  A block costs its D^2 values and one place, so a
-// Jacobian of springs, which keeps its places from step to step, is written
-// and compared at a ninth of the cost of scalar triplets.
+// adds the rows of p' = v.  A block costs its D^2 values and one place (80
+// bytes in 3D, where scalar triplets took 216), and a Jacobian of springs,
+// which keeps its places from step to step, is compared with the last one
+// by its places alone (8 bytes a block).
 template <int D>
 class JacobianBlocks {
  public:

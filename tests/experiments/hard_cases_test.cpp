@@ -329,16 +329,19 @@ TEST_CASE("linearized backward Euler with the definite Jacobian is of order 1",
 }
 
 TEST_CASE(
-    "the sparse kind factors the definite velocity system by Cholesky with equal masses, "
-    "by LU with unequal ones, and both give the dense LU's step",
+    "the definite velocity system: Cholesky or CG with equal masses, LU or BiCGSTAB with "
+    "unequal ones, all giving the dense LU's step",
     "[numeric][linear][definite]") {
   // A 2D chain of 40 free particles (160 states, above the dense limit of
   // 64) below a pinned one, its springs compressed and damped.  S = I - c
   // M^-1 Cv - c^2 M^-1 Kx is symmetric when the masses are equal (then
-  // Cholesky), not when they differ (then the LU).  One step of dt = 1e-2 by
-  // the sparse kind equals the dense LU's on the same W to round-off:
-  // |S| ~ 1 + c^2 k / m ~ 1e2 here, so 1e-12 m is far above the solves'
-  // error and far below any difference in W.
+  // Cholesky, or CG for the iterative kind), not when they differ (then the
+  // LU, or BiCGSTAB).  One step of dt = 1e-2 by either kind equals the dense
+  // LU's on the same W to round-off: |S| ~ 1 + c^2 k / m ~ 1e2 here and the
+  // Krylov solves stop at |S dv - r| <= 1e-12 |r|, so 1e-12 m is far above
+  // the solves' error and far below any difference in W.  With a tolerance
+  // no solve can reach (linear_rtol = 1e-300), CG gives up and Cholesky
+  // takes the step.
   for (const bool equal_masses : {true, false}) {
     particles::Scene scene;
     scene.dimension = 2;
@@ -357,22 +360,37 @@ TEST_CASE(
     }
     const auto chain = particles::make_particle_system(scene);
     std::vector<std::vector<double>> finals;
-    for (const char* linear_solver : {"sparse", "dense"}) {
+    for (const std::string linear_solver : {"dense", "sparse", "iterative", "unreachable"}) {
       std::vector<double> y(chain->dimension());
       chain->initial_state(y);
       SolveOptions options;
       options.dt = 1e-2;
-      options.settings = {{"jacobian", "definite"}, {"linear_solver", linear_solver}};
+      options.settings = {{"jacobian", "definite"}};
+      if (linear_solver == "unreachable")
+        options.settings.insert({{"linear_solver", "iterative"}, {"linear_rtol", "1e-300"}});
+      else
+        options.settings["linear_solver"] = linear_solver;
       const SolveResult r =
           make_method("linearized-backward-euler")->integrate(*chain, 0.0, 1e-2, y, options);
       REQUIRE(r.status == SolveStatus::ok);
-      INFO(r.statistics.jacobian_source);
-      if (std::string(linear_solver) == "sparse")
-        CHECK(r.statistics.jacobian_source == std::string("analytic, definite form (sparse ") +
-                                                  (equal_masses ? "Cholesky" : "LU") +
-                                                  ", velocity system)");
+      const std::string& used = r.statistics.jacobian_source;
+      INFO(linear_solver << ": " << used);
+      const std::string krylov = equal_masses ? "CG" : "BiCGSTAB";
+      if (linear_solver == "sparse")
+        CHECK(used == std::string("analytic, definite form (sparse ") +
+                          (equal_masses ? "Cholesky" : "LU") + ", velocity system)");
+      if (linear_solver == "iterative")
+        CHECK(used.starts_with("analytic, definite form (" + krylov +
+                               ", multigrid, velocity system: "));
+      if (linear_solver == "iterative") CHECK(used.find("fallback") == std::string::npos);
+      if (linear_solver == "unreachable")
+        CHECK(used.ends_with(std::string("; sparse ") + (equal_masses ? "Cholesky" : "LU") +
+                             " for 1 of 1 factorizations after 1 fallback)"));
       finals.push_back(y);
     }
-    CHECK(position_gap(*chain, finals[0], finals[1]) <= 1e-12);
+    for (std::size_t k = 1; k < finals.size(); ++k) {
+      INFO("solver " << k);
+      CHECK(position_gap(*chain, finals[k], finals[0]) <= 1e-12);
+    }
   }
 }
