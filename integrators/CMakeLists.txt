@@ -15,6 +15,7 @@ add_library(stepwise_own_methods
   linear/bicgstab.cpp
   linear/conjugate_gradient.cpp
   linear/algebraic_multigrid.cpp
+  linear/block_cholesky.cpp
   linear/shifted_linear_solver.cpp
   implicit_stage.cpp
   backward_euler.cpp

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "algebraic_multigrid.hpp"
+#include "block_cholesky.hpp"
 #include "bicgstab.hpp"
 #include "conjugate_gradient.hpp"
 #include "integrators/fixed_step_method.hpp"
@@ -50,6 +51,9 @@ struct ShiftedLinearSolver::Sparse {
   // M is symmetric when every pair of mirrored values agrees
   std::vector<Eigen::Index> mirror;
   Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>> lu;
+  // Cholesky by 2 x 2 or 3 x 3 blocks where M is made of a particle's
+  // velocities (block_cholesky.hpp), else by scalars
+  BlockCholesky block_cholesky;
   Eigen::SimplicialLLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<int>> cholesky;
   JacobiPreconditioner jacobi;
   AlgebraicMultigrid multigrid;
@@ -327,11 +331,18 @@ void ShiftedLinearSolver::factor_sparse_lu() {
   // Cholesky's factor costs about half the LU (lower triangle only, no pivoting)
   if (s.symmetric) {
     if (!s.cholesky_analyzed) {
-      s.cholesky.analyzePattern(s.M);
+      if (!s.block_cholesky.analyze(s.M, static_cast<int>(s.block)))
+        s.cholesky.analyzePattern(s.M);
       s.cholesky_analyzed = true;
     }
-    s.cholesky.factorize(s.M);
-    if (s.cholesky.info() == Eigen::Success) {
+    bool definite = false;
+    if (s.block_cholesky.analyzed()) {
+      definite = s.block_cholesky.factorize(s.M);
+    } else {
+      s.cholesky.factorize(s.M);
+      definite = s.cholesky.info() == Eigen::Success;
+    }
+    if (definite) {
       ++s.lu_factorizations;
       ++s.cholesky_factorizations;
       factored_ = Factored::cholesky;
@@ -438,7 +449,12 @@ void ShiftedLinearSolver::solve(std::span<const double> b, std::span<double> x) 
     }
   }
   if (factored_ == Factored::lu) s.z = s.lu.solve(s.r);
-  if (factored_ == Factored::cholesky) s.z = s.cholesky.solve(s.r);
+  if (factored_ == Factored::cholesky) {
+    if (s.block_cholesky.analyzed())
+      s.block_cholesky.solve(s.r, s.z);
+    else
+      s.z = s.cholesky.solve(s.r);
+  }
   if (m > 0) {
     // dx = b1 + c dv
     out.head(m) = rhs.head(m) + s.c * s.z;

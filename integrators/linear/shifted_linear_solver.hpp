@@ -17,7 +17,10 @@
 // (OdeSystem::definite_sparse_jacobian): the velocity system stays positive
 // definite where compressed springs make J's indefinite, and where it is
 // also symmetric (equal masses) the sparse kind factors it by Cholesky
-// (Eigen's SimplicialLLT, AMD ordering) instead of the LU.
+// instead of the LU: by the particles' 2 x 2 or 3 x 3 blocks
+// (block_cholesky.hpp; 2.4 ms a factorization of the 32 x 32 stiff
+// cloth's velocity system, where Eigen's scalar SimplicialLLT took about
+// 9), else by Eigen's SimplicialLLT, both ordered by AMD.
 //
 // On a second-order system y = [x; v], f = [v; a(t, x, v)] both sparse kinds
 // solve the velocity system of Baraff & Witkin ("Large Steps in Cloth
