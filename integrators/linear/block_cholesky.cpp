@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <Eigen/OrderingMethods>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <tuple>
 
@@ -36,8 +37,9 @@ int row_pattern(int k, const std::vector<int>& a_start, const std::vector<int>& 
 
 bool BlockCholesky::analyze(const Matrix& M, int B) {
   B_ = 0;
+  factored_ = false;
   const Eigen::Index n = M.rows();
-  if ((B != 2 && B != 3) || n == 0 || n % B != 0 || M.cols() != n) return false;
+  if (B < 1 || B > 3 || n == 0 || n % B != 0 || M.cols() != n || !M.isCompressed()) return false;
   const Eigen::Index nb = n / B;
   const auto blocks = static_cast<std::size_t>(nb);
 
@@ -107,7 +109,7 @@ bool BlockCholesky::analyze(const Matrix& M, int B) {
       ++count[static_cast<std::size_t>(stack_[static_cast<std::size_t>(t)])];
   l_start_.assign(blocks + 1, 0);
   for (std::size_t k = 0; k < blocks; ++k) l_start_[k + 1] = l_start_[k] + count[k];
-  row_block_.assign(static_cast<std::size_t>(l_start_[blocks]), 0);
+  l_row_.assign(static_cast<std::size_t>(l_start_[blocks]), 0);
   next_.assign(l_start_.begin(), l_start_.end() - 1);
   std::fill(mark_.begin(), mark_.end(), -1);
   const double b3 = static_cast<double>(B * B * B);
@@ -116,26 +118,31 @@ bool BlockCholesky::analyze(const Matrix& M, int B) {
     for (int t = row_pattern(k, a_start_, a_row_, parent_, stack_, mark_); t < static_cast<int>(nb);
          ++t) {
       const auto i = static_cast<std::size_t>(stack_[static_cast<std::size_t>(t)]);
-      // L_ki: a triangular solve; each block of column i so far and D: a product
+      // L_ki: a triangular solve (done as a product with L_ii^-1, 2 B^3);
+      // each block of column i so far and D: a product
       flops_ += b3 + 2.0 * b3 * (next_[i] - l_start_[i]);
-      row_block_[static_cast<std::size_t>(next_[i]++)] = k;
+      l_row_[static_cast<std::size_t>(next_[i]++)] = k;
     }
     flops_ += b3 / 3.0;
-    row_block_[static_cast<std::size_t>(next_[static_cast<std::size_t>(k)]++)] = k;
+    l_row_[static_cast<std::size_t>(next_[static_cast<std::size_t>(k)]++)] = k;
   }
-  l_values_.assign(row_block_.size() * static_cast<std::size_t>(B * B), 0.0);
+  l_values_.assign(l_row_.size() * static_cast<std::size_t>(B * B), 0.0);
   l_inverse_.assign(blocks * static_cast<std::size_t>(B * B), 0.0);
-  x_.assign(blocks * static_cast<std::size_t>(B * B),
-            0.0);  // a row of blocks; solve() uses n of them
+  x_.assign(blocks * static_cast<std::size_t>(B * B), 0.0);
+  w_.assign(static_cast<std::size_t>(n), 0.0);
+  nonzeros_ = M.nonZeros();
   blocks_ = nb;
   B_ = B;
   return true;
 }
 
 bool BlockCholesky::factorize(const Matrix& M) {
-  if (B_ == 2) return factorize_blocks<2>(M);
-  if (B_ == 3) return factorize_blocks<3>(M);
-  return false;
+  factored_ = false;
+  if (M.rows() != blocks_ * B_ || M.nonZeros() != nonzeros_ || !M.isCompressed()) return false;
+  if (B_ == 1) factored_ = factorize_blocks<1>(M);
+  if (B_ == 2) factored_ = factorize_blocks<2>(M);
+  if (B_ == 3) factored_ = factorize_blocks<3>(M);
+  return factored_;
 }
 
 template <int B>
@@ -170,7 +177,7 @@ bool BlockCholesky::factorize_blocks(const Matrix& M) {
       Xi.setZero();
       // X_r -= L_ki L_ri^T for the blocks of column i above row k
       for (int p = l_start_[i] + 1; p < next_[i]; ++p)
-        at(x_, static_cast<std::size_t>(row_block_[static_cast<std::size_t>(p)])).noalias() -=
+        at(x_, static_cast<std::size_t>(l_row_[static_cast<std::size_t>(p)])).noalias() -=
             Lki * at(l_values_, static_cast<std::size_t>(p)).transpose();
       D.noalias() -= Lki * Lki.transpose();
       at(l_values_, static_cast<std::size_t>(next_[i]++)) = Lki;
@@ -190,6 +197,8 @@ bool BlockCholesky::factorize_blocks(const Matrix& M) {
 }
 
 void BlockCholesky::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+  assert(factored_ && b.size() == blocks_ * B_);
+  if (B_ == 1) solve_blocks<1>(b, x);
   if (B_ == 2) solve_blocks<2>(b, x);
   if (B_ == 3) solve_blocks<3>(b, x);
 }
@@ -199,7 +208,7 @@ void BlockCholesky::solve_blocks(const Eigen::VectorXd& b, Eigen::VectorXd& x) c
   using Vector = Eigen::Matrix<double, B, 1>;
   using Block = Eigen::Matrix<double, B, B>;
   const auto nb = static_cast<std::size_t>(blocks_);
-  const auto part = [this](std::size_t block) { return Eigen::Map<Vector>(x_.data() + block * B); };
+  const auto part = [this](std::size_t block) { return Eigen::Map<Vector>(w_.data() + block * B); };
   const auto L = [this](int p) {
     return Eigen::Map<const Block>(l_values_.data() + static_cast<std::size_t>(p) * B * B);
   };
@@ -213,15 +222,14 @@ void BlockCholesky::solve_blocks(const Eigen::VectorXd& b, Eigen::VectorXd& x) c
     auto zj = part(j);
     zj = inverse(j) * zj;
     for (int p = l_start_[j] + 1; p < l_start_[j + 1]; ++p)
-      part(static_cast<std::size_t>(row_block_[static_cast<std::size_t>(p)])).noalias() -=
-          L(p) * zj;
+      part(static_cast<std::size_t>(l_row_[static_cast<std::size_t>(p)])).noalias() -= L(p) * zj;
   }
   // L^T w = z, backwards
   for (std::size_t j = nb; j-- > 0;) {
     auto wj = part(j);
     for (int p = l_start_[j] + 1; p < l_start_[j + 1]; ++p)
-      wj.noalias() -= L(p).transpose() *
-                      part(static_cast<std::size_t>(row_block_[static_cast<std::size_t>(p)]));
+      wj.noalias() -=
+          L(p).transpose() * part(static_cast<std::size_t>(l_row_[static_cast<std::size_t>(p)]));
     wj = inverse(j).transpose() * wj;
   }
   // x = P^T w

@@ -1,7 +1,6 @@
 #include "shifted_linear_solver.hpp"
 
 #include <Eigen/Dense>
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
@@ -27,9 +26,9 @@ struct ShiftedLinearSolver::Dense {
 // The system solved is M z = r: the velocity system S dv = b2 + c Ax b1 of a
 // second-order system, else A dy = b itself.  The column ordering (SparseLU's
 // analyzePattern) is recomputed only when the Jacobian's pattern changes, as
-// it does when contacts come and go.  The factorizations (LU, Cholesky,
-// which copies the permuted matrix at each call, multigrid setup) allocate
-// inside Eigen; the Krylov solves allocate nothing.
+// it does when contacts come and go, and so is Cholesky's analysis.  The LU
+// and the multigrid setup allocate inside Eigen; Cholesky's factorization,
+// its solves and the Krylov solves allocate nothing.
 struct ShiftedLinearSolver::Sparse {
   using Matrix = Eigen::SparseMatrix<double>;
   SparseMatrixCsr J;
@@ -51,10 +50,9 @@ struct ShiftedLinearSolver::Sparse {
   // M is symmetric when every pair of mirrored values agrees
   std::vector<Eigen::Index> mirror;
   Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>> lu;
-  // Cholesky by 2 x 2 or 3 x 3 blocks where M is made of a particle's
-  // velocities (block_cholesky.hpp), else by scalars
-  BlockCholesky block_cholesky;
-  Eigen::SimplicialLLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<int>> cholesky;
+  // Cholesky by the particles' 2 x 2 or 3 x 3 blocks (block_cholesky.hpp),
+  // by scalars where the system's blocks are of another size
+  BlockCholesky cholesky;
   JacobiPreconditioner jacobi;
   AlgebraicMultigrid multigrid;
   Bicgstab krylov;
@@ -328,21 +326,14 @@ void ShiftedLinearSolver::note_pattern() {
 
 void ShiftedLinearSolver::factor_sparse_lu() {
   Sparse& s = *sparse_;
-  // Cholesky's factor costs about half the LU (lower triangle only, no pivoting)
+  // Cholesky's factor costs a sixth of the LU on the stiff cloth (lower
+  // triangle only, no pivoting, by blocks)
   if (s.symmetric) {
     if (!s.cholesky_analyzed) {
-      if (!s.block_cholesky.analyze(s.M, static_cast<int>(s.block)))
-        s.cholesky.analyzePattern(s.M);
+      s.cholesky.analyze(s.M, s.block == 2 || s.block == 3 ? static_cast<int>(s.block) : 1);
       s.cholesky_analyzed = true;
     }
-    bool definite = false;
-    if (s.block_cholesky.analyzed()) {
-      definite = s.block_cholesky.factorize(s.M);
-    } else {
-      s.cholesky.factorize(s.M);
-      definite = s.cholesky.info() == Eigen::Success;
-    }
-    if (definite) {
+    if (s.cholesky.analyzed() && s.cholesky.factorize(s.M)) {
       ++s.lu_factorizations;
       ++s.cholesky_factorizations;
       factored_ = Factored::cholesky;
@@ -449,12 +440,7 @@ void ShiftedLinearSolver::solve(std::span<const double> b, std::span<double> x) 
     }
   }
   if (factored_ == Factored::lu) s.z = s.lu.solve(s.r);
-  if (factored_ == Factored::cholesky) {
-    if (s.block_cholesky.analyzed())
-      s.block_cholesky.solve(s.r, s.z);
-    else
-      s.z = s.cholesky.solve(s.r);
-  }
+  if (factored_ == Factored::cholesky) s.cholesky.solve(s.r, s.z);
   if (m > 0) {
     // dx = b1 + c dv
     out.head(m) = rhs.head(m) + s.c * s.z;

@@ -8,8 +8,8 @@
 //              solves (setting "linear_rtol").
 // Chosen by size for a system with a sparse Jacobian (dense up to 64 states,
 // sparse up to 50000, iterative above: in stiff_scale_benchmark the LU leads
-// up to the 32 x 32 cloth, on the 64 x 64 one it leads for Newton's
-// backward Euler (one factorization, several solves) and trails for the
+// up to the 64 x 64 cloth for Newton's backward Euler (one factorization,
+// several solves) and leads or trails the multigrid from run to run for the
 // linearized form, and the multigrid BiCGSTAB grows more slowly with size)
 // unless the settings say linear_solver = dense | sparse | iterative.
 //
@@ -17,10 +17,8 @@
 // (OdeSystem::definite_sparse_jacobian): the velocity system stays positive
 // definite where compressed springs make J's indefinite, and where it is
 // also symmetric (equal masses) the sparse kind factors it by Cholesky
-// instead of the LU: by the particles' 2 x 2 or 3 x 3 blocks
-// (block_cholesky.hpp; 2.4 ms a factorization of the 32 x 32 stiff
-// cloth's velocity system, where Eigen's scalar SimplicialLLT took about
-// 9), else by Eigen's SimplicialLLT, both ordered by AMD.
+// instead of the LU, by the particles' 2 x 2 or 3 x 3 blocks
+// (block_cholesky.hpp; by scalars for a system of other blocks).
 //
 // On a second-order system y = [x; v], f = [v; a(t, x, v)] both sparse kinds
 // solve the velocity system of Baraff & Witkin ("Large Steps in Cloth
