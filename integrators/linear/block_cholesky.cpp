@@ -99,7 +99,7 @@ bool BlockCholesky::analyze(const Matrix& M, int B) {
       }
 
   // L's pattern, column by column, the diagonal block first: row k's blocks
-  // are its reach; and the flops of factorize()
+  // are its reach
   stack_.assign(blocks, 0);
   mark_.assign(blocks, -1);
   std::vector<int> count(blocks, 1);
@@ -112,18 +112,12 @@ bool BlockCholesky::analyze(const Matrix& M, int B) {
   l_row_.assign(static_cast<std::size_t>(l_start_[blocks]), 0);
   next_.assign(l_start_.begin(), l_start_.end() - 1);
   std::fill(mark_.begin(), mark_.end(), -1);
-  const double b3 = static_cast<double>(B * B * B);
-  flops_ = 0.0;
   for (int k = 0; k < static_cast<int>(nb); ++k) {
     for (int t = row_pattern(k, a_start_, a_row_, parent_, stack_, mark_); t < static_cast<int>(nb);
          ++t) {
       const auto i = static_cast<std::size_t>(stack_[static_cast<std::size_t>(t)]);
-      // L_ki: a triangular solve (done as a product with L_ii^-1, 2 B^3);
-      // each block of column i so far and D: a product
-      flops_ += b3 + 2.0 * b3 * (next_[i] - l_start_[i]);
       l_row_[static_cast<std::size_t>(next_[i]++)] = k;
     }
-    flops_ += b3 / 3.0;
     l_row_[static_cast<std::size_t>(next_[static_cast<std::size_t>(k)]++)] = k;
   }
   l_values_.assign(l_row_.size() * static_cast<std::size_t>(B * B), 0.0);

@@ -45,10 +45,8 @@ class BlockCholesky {
 
   bool analyzed() const { return B_ > 0; }
   // L's stored scalars (its blocks' B^2 each, the diagonal blocks' upper
-  // triangles as zeros), and the flops of the factorization's formulas
-  // (L_ki counted as a triangular solve, the inverses not counted)
+  // triangles as zeros)
   std::size_t factor_entries() const { return l_row_.size() * static_cast<std::size_t>(B_ * B_); }
-  double factor_flops() const { return flops_; }
 
  private:
   template <int B>
@@ -69,7 +67,6 @@ class BlockCholesky {
   std::vector<int> l_start_, l_row_;  // L's blocks by column, the diagonal first
   std::vector<double> l_values_;      // B^2 a block, column-major
   std::vector<double> l_inverse_;     // L_kk^-1 of each diagonal block
-  double flops_ = 0.0;
   // Work space of factorize(): the reach, its marks, the next free block of
   // each column, the row being computed (B^2 a block, zero between rows);
   // of solve(): the permuted vector
