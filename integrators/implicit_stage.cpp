@@ -11,6 +11,9 @@ namespace stepwise {
 void ImplicitStage::prepare(const OdeSystem& system, const SolveOptions& options) {
   rtol_ = positive_setting(options, "newton_rtol", 1e-10);
   atol_ = positive_setting(options, "newton_atol", 1e-12);
+  // Newton's Krylov solves stop at a relative residual of 1e-3 unless the
+  // user asked for linear_rtol
+  forcing_ = positive_setting(options, "linear_rtol", 1e-3, 1.0);
   const std::size_t n = system.dimension();
   linear_.prepare(system, options);
   f_.assign(n, 0.0);
@@ -49,7 +52,7 @@ void ImplicitStage::solve(const OdeSystem& system, double tau, double g, std::sp
   for (int k = 0; k < max_iterations_; ++k) {
     // Newton direction: (I - g J) dY = -F(Y)
     for (std::size_t i = 0; i < n; ++i) residual_[i] = -residual_[i];
-    linear_.solve(residual_, dY_);
+    linear_.solve(residual_, dY_, forcing_);
     ++iterations_;
     // Damp the step until the residual shrinks (at most 6 halvings); if no
     // damping helps (a kink, such as a contact switching on), take the full
@@ -62,6 +65,15 @@ void ImplicitStage::solve(const OdeSystem& system, double tau, double g, std::sp
       descended = trial_size <= (1.0 - 1e-4 * alpha) * F_size;
       if (descended || !fresh) break;
       alpha *= 0.5;
+    }
+    if (!descended && !fresh && weighted_norm(dY_, Y_trial_) > 1.0) {
+      // The old matrix's direction raised the residual (and is not within the
+      // tolerances): drop it, and take the next direction from J at Y itself
+      // (residual_ holds -F(Y))
+      for (std::size_t i = 0; i < n; ++i) residual_[i] = -residual_[i];
+      linear_.factor(system, tau, Y, g);
+      fresh = true;
+      continue;
     }
     if (!descended && alpha < 1.0) {
       alpha = 1.0;
@@ -80,9 +92,12 @@ void ImplicitStage::solve(const OdeSystem& system, double tau, double g, std::sp
     const double theta = k > 0 ? step / previous_step : INFINITY;
     if (alpha == 1.0 && (step <= 1.0 || (theta < 1.0 && theta / (1.0 - theta) * step <= 1.0)))
       return;
-    // Refresh J at the current iterate when the contraction is slow (rate
-    // above 0.3) or the step had to be damped or did not descend
-    if (alpha < 1.0 || !descended || step > 0.3 * previous_step) {
+    // Refresh J at the current iterate when the step had to be damped or did
+    // not descend, or when the matrix contracts slowly: rate above 0.3
+    // between two of its own updates; the first update of a new matrix,
+    // measured against the old one's, only if it grew
+    const bool slow = step > (fresh ? 1.0 : 0.3) * previous_step;
+    if (alpha < 1.0 || !descended || slow) {
       linear_.factor(system, tau, Y, g);
       fresh = true;
     } else {

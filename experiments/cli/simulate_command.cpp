@@ -59,7 +59,9 @@ void add_simulate_command(CLI::App& app) {
     if (r.statistics.split_steps > 0)
       std::cout
           << "simulate: " << r.statistics.split_steps
-          << " steps failed (Newton) and were retried as halves; the frames stay on the dt grid\n";
+          << (r.statistics.split_steps == 1 ? " step failed (Newton) and was"
+                                             : " steps failed (Newton) and were")
+          << " retried as halves; the frames stay on the dt grid\n";
     std::cout << "wrote " << outcome.frames << (outcome.frames == 1 ? " frame to " : " frames to ")
               << outcome.folder.string() << "\n";
     std::cout << outcome.player << "\n";

@@ -397,6 +397,10 @@ std::string ShiftedLinearSolver::description() const {
 }
 
 void ShiftedLinearSolver::solve(std::span<const double> b, std::span<double> x) {
+  solve(b, x, krylov_tolerance_);
+}
+
+void ShiftedLinearSolver::solve(std::span<const double> b, std::span<double> x, double forcing) {
   const auto n = static_cast<Eigen::Index>(b.size());
   ++solves_;
   const Eigen::Map<const Eigen::VectorXd> rhs(b.data(), n);
@@ -430,8 +434,8 @@ void ShiftedLinearSolver::solve(std::span<const double> b, std::span<double> x) 
         (preconditioner_ == PreconditionerKind::multigrid ? multigrid_budget : jacobi_budget) *
         (s.symmetric ? 2 : 1);
     const KrylovOutcome outcome = s.symmetric
-                                      ? s.cg.solve(s.M, K, s.r, s.z, krylov_tolerance_, budget)
-                                      : s.krylov.solve(s.M, K, s.r, s.z, krylov_tolerance_, budget);
+                                      ? s.cg.solve(s.M, K, s.r, s.z, forcing, budget)
+                                      : s.krylov.solve(s.M, K, s.r, s.z, forcing, budget);
     s.krylov_iterations += static_cast<std::uint64_t>(outcome.iterations);
     if (!outcome.converged) {
       ++s.lu_fallbacks;

@@ -5,7 +5,8 @@
 //   sparse:    Eigen's SparseLU on the system's sparse Jacobian;
 //   iterative: BiCGSTAB (CG where M is symmetric, below) to a relative
 //              residual |M z - r| <= 1e-12 |r| of the system M z = r it
-//              solves (setting "linear_rtol").
+//              solves (setting "linear_rtol"; Newton's solves stop at 1e-3
+//              unless it is set, implicit_stage.hpp).
 // Chosen by size for a system with a sparse Jacobian (dense up to 64 states,
 // sparse up to 50000, iterative above: in stiff_scale_benchmark the LU leads
 // up to the 64 x 64 cloth for Newton's backward Euler (one factorization,
@@ -73,6 +74,10 @@ class ShiftedLinearSolver {
   void factor(const OdeSystem& system, double t, std::span<const double> y, double c);
   // x = (I - c J)^{-1} b with the last factorization; x and b may alias.
   void solve(std::span<const double> b, std::span<double> x);
+  // The same, but a Krylov solve stops at the relative residual `forcing`
+  // instead of linear_rtol: an inexact Newton step, whose error Newton's
+  // next iteration corrects.  The direct kinds solve exactly.
+  void solve(std::span<const double> b, std::span<double> x, double forcing);
 
   Kind kind() const { return kind_; }
   std::uint64_t factorizations() const { return factorizations_; }

@@ -332,3 +332,44 @@ TEST_CASE("a Newton failure is retried in halves, and the run keeps its grid",
   CHECK(std::isfinite(y[0]));
   CHECK(std::isfinite(y[1]));
 }
+
+namespace {
+
+// y' = -y^3: backward Euler's equation from y_0 = 1 with h = 1 is
+// Y + Y^3 = 1, whose real root is 0.682327803828019...
+class CubicDecay final : public OdeSystem {
+ public:
+  std::string name() const override { return "cubic decay"; }
+  std::size_t dimension() const override { return 1; }
+  bool has_jacobian() const override { return true; }
+
+ protected:
+  void evaluate_derivative(double, std::span<const double> y,
+                           std::span<double> dydt) const override {
+    dydt[0] = -y[0] * y[0] * y[0];
+  }
+  void evaluate_jacobian(double, std::span<const double> y, std::span<double> J) const override {
+    J[0] = -3.0 * y[0] * y[0];
+  }
+};
+
+}  // namespace
+
+TEST_CASE("Newton's contraction rate compares two updates of one matrix",
+          "[numeric][newton]") {
+  // Newton on F(Y) = Y + Y^3 - 1 from Y_0 = 1 with the matrix F'(1) = 4: its
+  // updates shrink by 0.18, then by 0.36 > 0.3, so F' is refreshed at Y_2.
+  // The first update with the new matrix is 0.64 of the last with the old
+  // one: a ratio of two matrices' updates, not the contraction of either.
+  // Read as slow, it would cost a third factorization (as it once did); the
+  // new matrix in fact contracts at 0.016, and four more updates converge.
+  CubicDecay decay;
+  std::vector<double> y{1.0};
+  SolveOptions options;
+  options.dt = 1.0;
+  const SolveResult r = make_method("backward-euler")->integrate(decay, 0.0, 1.0, y, options);
+  REQUIRE(r.status == SolveStatus::ok);
+  CHECK(r.statistics.linear_solver_setups == 2);
+  CHECK(r.statistics.newton_iterations == 8);
+  CHECK_THAT(y[0], WithinAbs(0.682327803828019, 1e-10));
+}

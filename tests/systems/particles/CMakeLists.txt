@@ -6,6 +6,7 @@ stepwise_add_test_program(test_particles
     broad_phase_test.cpp
     particle_system_test.cpp
     jacobian_test.cpp
+    implicit_cloth_test.cpp
     scene_reader_test.cpp
     toml_guard_test.cpp
     generators_test.cpp

@@ -1,0 +1,87 @@
+#include <Eigen/Core>
+#include <catch2/catch.hpp>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "integrators/registry.hpp"
+#include "systems/particles/generators.hpp"
+#include "systems/particles/particle_system.hpp"
+
+using namespace stepwise;
+using namespace stepwise::particles;
+
+namespace {
+
+// A 12 x 12 stiff cloth (k = 5e4 N/m, 10 g a particle) pinned at two
+// corners, falling: at dt = 1e-2, omega dt ~ 60, and backward Euler's Newton
+// takes several iterations a step
+std::unique_ptr<ParticleSystem> stiff_cloth() {
+  Scene scene;
+  scene.dimension = 3;
+  scene.gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
+  ClothSpec cloth;
+  cloth.rows = cloth.columns = 12;
+  cloth.edge_u = Eigen::Vector3d::UnitX();
+  cloth.edge_v = Eigen::Vector3d::UnitZ();
+  cloth.mass = 0.01;
+  cloth.k = 5e4;
+  cloth.k_shear = 2e4;
+  cloth.c = 0.5;
+  cloth.pinned = {{0, 0}, {0, 11}};
+  add_cloth(scene, cloth);
+  return make_particle_system(scene);
+}
+
+struct Run {
+  std::vector<double> y;
+  SolveStatistics statistics;
+  double krylov_iterations =
+      0.0;  // from "analytic (BiCGSTAB, multigrid, velocity system: 812 iterations)"
+};
+
+Run backward_euler(const ParticleSystem& system,
+                   const std::map<std::string, std::string>& settings) {
+  Run run;
+  run.y.resize(system.dimension());
+  system.initial_state(run.y);
+  SolveOptions options;
+  options.dt = 1e-2;
+  options.settings = settings;
+  const SolveResult r = make_method("backward-euler")->integrate(system, 0.0, 0.05, run.y, options);
+  REQUIRE(r.status == SolveStatus::ok);
+  run.statistics = r.statistics;
+  const std::string& used = r.statistics.jacobian_source;
+  if (const auto colon = used.find(": "); colon != std::string::npos)
+    run.krylov_iterations = std::stod(used.substr(colon + 2));
+  return run;
+}
+
+double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  using Map = Eigen::Map<const Eigen::VectorXd>;
+  const auto n = static_cast<Eigen::Index>(a.size());
+  return (Map(a.data(), n) - Map(b.data(), n)).lpNorm<Eigen::Infinity>();
+}
+
+}  // namespace
+
+TEST_CASE("Newton's Krylov solves stop at a relative residual of 1e-3 and take the same steps",
+          "[numeric][newton][linear]") {
+  const auto system = stiff_cloth();
+  const Run inexact = backward_euler(*system, {{"linear_solver", "iterative"}});
+  const Run exact =
+      backward_euler(*system, {{"linear_solver", "iterative"}, {"linear_rtol", "1e-12"}});
+  const Run lu = backward_euler(*system, {{"linear_solver", "sparse"}});
+  // Each Newton solve ends within the scaled tolerance |dY_i| <= 1e-12 + 1e-10 |Y_i|
+  // (|Y_i| <= 1.1: positions in m, velocities in m/s), and backward Euler
+  // does not amplify an earlier step's error: five steps differ by at most
+  // 5 (1e-12 + 1.1e-10) < 1e-9, however the velocity systems were solved
+  CHECK(max_difference(inexact.y, lu.y) <= 1e-9);
+  CHECK(max_difference(exact.y, lu.y) <= 1e-9);
+  // Solving to 1e-3 instead of 1e-12 takes about a quarter of the multigrid
+  // iterations a solve (each reduces the residual by a similar factor), and
+  // Newton, whose own iterations correct what a solve leaves, at most one
+  // more iteration a step
+  CHECK(inexact.krylov_iterations <= 0.5 * exact.krylov_iterations);
+  CHECK(inexact.statistics.newton_iterations <= exact.statistics.newton_iterations + 5);
+}
