@@ -309,6 +309,17 @@ SimulateOutcome run_simulate(const SimulateRequest& request) {
         << " J, more than 10 times the " << scale
         << " J the scene has to exchange, with no energy input: the method adds energy (try "
            "a smaller {dt} or another method)";
+    // A step made of the Jacobian, with no Newton iteration after it (the
+    // linearized method), takes its growth from the terms of compressed
+    // springs, which make the velocity system indefinite; the definite form
+    // drops them
+    const MethodInfo& info = settings.run.method->info;
+    const auto jacobian = options.settings.find("jacobian");
+    if (info.takes_setting("jacobian") && !info.takes_setting("newton_rtol") &&
+        system->has_definite_jacobian() &&
+        (jacobian == options.settings.end() || jacobian->second != "definite"))
+      out << "; its step is built from the Jacobian, in which compressed springs can make it "
+             "gain energy: the setting jacobian=definite leaves their terms out";
     warn(out.str());
   }
   if (!options.dt && frames.trajectory_bytes() > large_trajectory_bytes)

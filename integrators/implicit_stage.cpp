@@ -88,15 +88,16 @@ void ImplicitStage::solve(const OdeSystem& system, double tau, double g, std::sp
     // Converged: this update is within the tolerances, or, contracting at the
     // rate theta = |dY_k| / |dY_k-1| < 1, the updates still to come add up to
     // at most theta / (1 - theta) |dY_k| <= 1 (Hairer & Wanner, Solving ODEs
-    // II, section IV.8, eq. 8.10)
-    const double theta = k > 0 ? step / previous_step : INFINITY;
+    // II, section IV.8, eq. 8.10); theta only between two updates of one
+    // matrix (a ratio across a refresh is not a contraction rate)
+    const double theta = k > 0 && !fresh ? step / previous_step : INFINITY;
     if (alpha == 1.0 && (step <= 1.0 || (theta < 1.0 && theta / (1.0 - theta) * step <= 1.0)))
       return;
     // Refresh J at the current iterate when the step had to be damped or did
     // not descend, or when the matrix contracts slowly: rate above 0.3
     // between two of its own updates; the first update of a new matrix,
     // measured against the old one's, only if it grew
-    const bool slow = step > (fresh ? 1.0 : 0.3) * previous_step;
+    const bool slow = fresh ? step > previous_step : theta > 0.3;
     if (alpha < 1.0 || !descended || slow) {
       linear_.factor(system, tau, Y, g);
       fresh = true;

@@ -9,9 +9,10 @@
 //              unless it is set, implicit_stage.hpp).
 // Chosen by size for a system with a sparse Jacobian (dense up to 64 states,
 // sparse up to 50000, iterative above: in stiff_scale_benchmark the LU leads
-// up to the 64 x 64 cloth for Newton's backward Euler (one factorization,
-// several solves) and leads or trails the multigrid from run to run for the
-// linearized form, and the multigrid BiCGSTAB grows more slowly with size)
+// up to the 64 x 64 cloth for Newton's backward Euler (about two
+// factorizations a step and several solves), and leads or trails the
+// multigrid from run to run for the linearized form; the multigrid BiCGSTAB
+// grows more slowly with size)
 // unless the settings say linear_solver = dense | sparse | iterative.
 //
 // With the setting jacobian = definite, J is the system's definite form W

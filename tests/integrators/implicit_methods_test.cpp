@@ -148,6 +148,7 @@ TEST_CASE("the iterative, sparse LU and dense LU solvers take the same implicit 
     SolveOptions o = options;
     if (*choice.linear_solver) o.settings["linear_solver"] = choice.linear_solver;
     if (*choice.preconditioner) o.settings["preconditioner"] = choice.preconditioner;
+    o.settings["linear_rtol"] = "1e-12";  // Newton's solves too (their default: 1e-3)
     const SolveResult r = make_method(method)->integrate(chain, 0.0, 0.5, y, o);
     REQUIRE(r.status == SolveStatus::ok);
     INFO(r.statistics.jacobian_source);
@@ -264,7 +265,9 @@ TEST_CASE("a first-order sparse system is solved iteratively on I - c J as a who
   SolveOptions options;
   options.dt = 1e-2;  // k dt = 10: forward Euler's limit is k dt < 1/2
   std::vector<double> iterative = y0, dense = y0;
-  options.settings = {{"linear_solver", "iterative"}, {"preconditioner", preconditioner}};
+  options.settings = {{"linear_solver", "iterative"},
+                      {"preconditioner", preconditioner},
+                      {"linear_rtol", "1e-12"}};  // Newton's solves too (their default: 1e-3)
   const SolveResult r =
       make_method("backward-euler")->integrate(heat, 0.0, 0.2, iterative, options);
   REQUIRE(r.status == SolveStatus::ok);
@@ -358,11 +361,12 @@ class CubicDecay final : public OdeSystem {
 TEST_CASE("Newton's contraction rate compares two updates of one matrix",
           "[numeric][newton]") {
   // Newton on F(Y) = Y + Y^3 - 1 from Y_0 = 1 with the matrix F'(1) = 4: its
-  // updates shrink by 0.18, then by 0.36 > 0.3, so F' is refreshed at Y_2.
-  // The first update with the new matrix is 0.64 of the last with the old
-  // one: a ratio of two matrices' updates, not the contraction of either.
-  // Read as slow, it would cost a third factorization (as it once did); the
-  // new matrix in fact contracts at 0.016, and four more updates converge.
+  // updates Y_0 -> Y_1 -> Y_2 -> Y_3 shrink by 0.18, then by 0.36 > 0.3, so
+  // F' is refreshed at Y_3.  The first update with the new matrix is 0.64 of
+  // the last with the old one: a ratio of two matrices' updates, not the
+  // contraction of either.  Read as slow, it would cost a third
+  // factorization (as it once did); the new matrix's updates in fact shrink
+  // by 0.008, then 0.016, and four updates with it converge.
   CubicDecay decay;
   std::vector<double> y{1.0};
   SolveOptions options;

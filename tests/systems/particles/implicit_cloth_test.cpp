@@ -72,14 +72,17 @@ TEST_CASE("Newton's Krylov solves stop at a relative residual of 1e-3 and take t
   const Run exact =
       backward_euler(*system, {{"linear_solver", "iterative"}, {"linear_rtol", "1e-12"}});
   const Run lu = backward_euler(*system, {{"linear_solver", "sparse"}});
-  // Each Newton solve ends within the scaled tolerance |dY_i| <= 1e-12 + 1e-10 |Y_i|
-  // (|Y_i| <= 1.1: positions in m, velocities in m/s), and backward Euler
-  // does not amplify an earlier step's error: five steps differ by at most
-  // 5 (1e-12 + 1.1e-10) < 1e-9, however the velocity systems were solved
-  CHECK(max_difference(inexact.y, lu.y) <= 1e-9);
-  CHECK(max_difference(exact.y, lu.y) <= 1e-9);
-  // Solving to 1e-3 instead of 1e-12 takes about a quarter of the multigrid
-  // iterations a solve (each reduces the residual by a similar factor), and
+  // Newton stops when its estimate of the error left in a step is within
+  // the scaled tolerance |dY_i| <= 1e-12 + 1e-10 |Y_i| (|Y_i| <= 1.1:
+  // positions in m, velocities in m/s), and backward Euler does not amplify
+  // an earlier step's error: two runs of five steps differ by at most
+  // 2 x 5 (1e-12 + 1.1e-10) = 1.11e-9, however the velocity systems were solved
+  const double bound = 2 * 5 * (1e-12 + 1.1e-10);
+  CHECK(max_difference(inexact.y, lu.y) <= bound);
+  CHECK(max_difference(exact.y, lu.y) <= bound);
+  // Solving to 1e-3 instead of 1e-12 takes fewer multigrid iterations a
+  // solve (each reduces the residual by a similar factor: 12 orders against
+  // 3; with the first iterations' faster reduction, a third in all here) and
   // Newton, whose own iterations correct what a solve leaves, at most one
   // more iteration a step
   CHECK(inexact.krylov_iterations <= 0.5 * exact.krylov_iterations);

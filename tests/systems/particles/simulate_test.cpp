@@ -195,12 +195,35 @@ TEST_CASE("a run that ends ok but gains energy with no energy input says so", "[
   const Warned euler = simulate_warned(request, "warn-energy");
   CHECK(euler.outcome.result.status == SolveStatus::ok);
   CHECK(any_contains(euler.outcome.warnings, "the total energy grew"));
+  CHECK_FALSE(any_contains(euler.outcome.warnings, "jacobian=definite"));
   CHECK(euler.told == euler.outcome.warnings);
   CHECK_THAT(read_text(euler.out / "summary.json"),
              Catch::Matchers::Contains("\"warnings\": [\"the total energy grew from 1.89 J to 9.52e+09 J"));
   // Backward Euler only takes energy out: no warning
   request.method = "backward-euler";
   CHECK_FALSE(any_contains(simulate_warned(request, "warn-energy-be").outcome.warnings, "energy grew"));
+}
+
+TEST_CASE("a linearized run that gains energy on a cloth names the definite Jacobian",
+          "[numeric][particles][warnings]") {
+  // The stiff cloth at k = 5e6 and dt = 1e-2 (omega dt ~ 600): where springs
+  // are compressed, the exact Jacobian has real positive eigenvalues lambda,
+  // and the linearized step multiplies those modes by 1 / (1 - dt lambda);
+  // the definite form leaves those terms out and its run stays within the bound
+  SimulateRequest request;
+  request.scene = fs::path(STEPWISE_SOURCE_DIR) / "experiments/scenes/stiff_cloth_5e6.toml";
+  request.method = "linearized-backward-euler";
+  request.dt = 1e-2;
+  request.until = 0.2;
+  const Warned exact = simulate_warned(request, "warn-definite");
+  REQUIRE(exact.outcome.result.status == SolveStatus::ok);
+  CHECK(any_contains(exact.outcome.warnings, "the total energy grew"));
+  CHECK(any_contains(exact.outcome.warnings, "the setting jacobian=definite"));
+  request.settings["jacobian"] = "definite";
+  CHECK_FALSE(any_contains(simulate_warned(request, "warn-definite-2").outcome.warnings,
+                           "energy grew"));
+  // (A method without a Jacobian gets no such advice: forward Euler's run
+  // in the test above.)
 }
 
 TEST_CASE("repeated springs and particles that overlap at t = 0 are warned, exact contact is not",
