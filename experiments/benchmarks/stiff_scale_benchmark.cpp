@@ -16,15 +16,20 @@
 //     and the profile of one linearized step with either Jacobian;
 //   - rk4 on N x N stiff cloths, N = 32, 64, 128, on one thread and two
 //     (ParticleSystemOptions::threads): the derivative's loops and rk4's
-//     stage sums split by particles (OdeSystem::for_each_part).
+//     stage sums split by particles (OdeSystem::for_each_part);
+//   - last, the ratios of the per-step cases that ran: backward Euler
+//     against the linearized form on the same solver, and each linearized
+//     form's growth per 4x particles.
 // Run:  build/release/experiments/benchmarks/stiff_scale_benchmark
 // (the dense CVODE case factors a 6144 x 6144 matrix a few times: about a minute).
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <map>
 
 #include "experiments/output/output_files.hpp"
 #include "integrators/registry.hpp"
@@ -37,20 +42,33 @@ using namespace stepwise::particles;
 
 namespace {
 
+// Seconds per step of each implicit case ("backward_euler_multigrid/32"), the
+// mean over its iterations, for the summary printed after the benchmarks
+std::map<std::string, double>& seconds_per_step() {
+  static std::map<std::string, double> recorded;
+  return recorded;
+}
+
 void solve(benchmark::State& state, const std::string& method, const SolveOptions& options,
-           std::size_t N, double T, unsigned threads = 1) {
+           std::size_t N, double T, unsigned threads = 1, const std::string& record = "") {
   const auto system = make_particle_system(benchmarks::stiff_cloth(N, 5e4), {.threads = threads});
   std::vector<double> y0(system->dimension()), y(system->dimension());
   system->initial_state(y0);
   auto integrator = make_method(method);
   SolveStatistics last;
+  std::chrono::steady_clock::duration spent{};
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     y = y0;
     const SolveResult result = integrator->integrate(*system, 0.0, T, y, options);
     if (result.status != SolveStatus::ok) state.SkipWithError(result.message.c_str());
     last = result.statistics;
     benchmark::DoNotOptimize(y.data());
+    spent += std::chrono::steady_clock::now() - start;
   }
+  if (!record.empty() && last.steps > 0 && state.iterations() > 0)
+    seconds_per_step()[record] = std::chrono::duration<double>(spent).count() /
+                                 static_cast<double>(state.iterations() * last.steps);
   state.counters["states"] = static_cast<double>(system->dimension());
   state.counters["threads"] = static_cast<double>(system->threads());
   state.counters["steps"] = static_cast<double>(last.steps);
@@ -82,17 +100,19 @@ BENCHMARK_CAPTURE(BM_cvode_bdf_stiff_cloth_32, klu, "klu")->Unit(benchmark::kMil
 BENCHMARK_CAPTURE(BM_cvode_bdf_stiff_cloth_32, gmres, "gmres")->Unit(benchmark::kMillisecond);
 
 // Ten steps of dt = 1e-2 on an N x N stiff cloth with one linear solver
-void BM_implicit_stiff_cloth(benchmark::State& state, const char* method, const char* linear_solver,
-                             const char* preconditioner, const char* jacobian = "exact") {
+void BM_implicit_stiff_cloth(benchmark::State& state, const char* name, const char* method,
+                             const char* linear_solver, const char* preconditioner,
+                             const char* jacobian = "exact") {
   SolveOptions options;
   options.dt = 1e-2;
   options.settings["linear_solver"] = linear_solver;
   options.settings["jacobian"] = jacobian;
   if (*preconditioner) options.settings["preconditioner"] = preconditioner;
-  solve(state, method, options, static_cast<std::size_t>(state.range(0)), 0.1);
+  solve(state, method, options, static_cast<std::size_t>(state.range(0)), 0.1, 1,
+        std::string(name) + "/" + std::to_string(state.range(0)));
 }
-#define STIFF_CLOTH_CASE(name, method, linear_solver, ...)                             \
-  BENCHMARK_CAPTURE(BM_implicit_stiff_cloth, name, method, linear_solver, __VA_ARGS__) \
+#define STIFF_CLOTH_CASE(name, method, linear_solver, ...)                                    \
+  BENCHMARK_CAPTURE(BM_implicit_stiff_cloth, name, #name, method, linear_solver, __VA_ARGS__) \
       ->Arg(16)                                                                        \
       ->Arg(32)                                                                        \
       ->Arg(64)                                                                        \
@@ -190,6 +210,42 @@ void run_sweep(const std::string& folder) {
     }
 }
 
+// The targets' ratios from the per-step cases that ran: backward Euler
+// against the linearized form on the same solver, and each linearized
+// form's growth per 4x particles (N to 2N)
+void print_per_step_summary() {
+  const std::map<std::string, double>& at = seconds_per_step();
+  const auto precision = std::cout.precision(2);
+  const auto ratio = [&](const std::string& over, const std::string& under) {
+    const auto a = at.find(over), b = at.find(under);
+    return a != at.end() && b != at.end() && b->second > 0.0 ? a->second / b->second : 0.0;
+  };
+  const std::vector<int> sizes = {16, 32, 64, 128};
+  bool header = false;
+  for (const char* solver : {"multigrid", "sparse_lu"})
+    for (const int N : sizes)
+      if (const double r = ratio(std::string("backward_euler_") + solver + "/" + std::to_string(N),
+                                 std::string("linearized_") + solver + "/" + std::to_string(N));
+          r > 0.0) {
+        if (!header) std::cout << "backward Euler per step against the linearized form:\n";
+        header = true;
+        std::cout << "  " << solver << ", " << N << " x " << N << ": " << r << "x\n";
+      }
+  header = false;
+  for (const char* form : {"linearized_multigrid", "linearized_sparse_lu",
+                           "linearized_definite_cholesky", "linearized_definite_multigrid"})
+    for (std::size_t i = 0; i + 1 < sizes.size(); ++i)
+      if (const double r = ratio(std::string(form) + "/" + std::to_string(sizes[i + 1]),
+                                 std::string(form) + "/" + std::to_string(sizes[i]));
+          r > 0.0) {
+        if (!header) std::cout << "per-step growth per 4x particles:\n";
+        header = true;
+        std::cout << "  " << form << ", " << sizes[i] << " to " << sizes[i + 1] << ": " << r
+                  << "x\n";
+      }
+  std::cout.precision(precision);
+}
+
 }  // namespace
 
 // Google Benchmark's flags, and ours: --sweep_only (no Google benchmarks),
@@ -218,7 +274,10 @@ int main(int argc, char** argv) {
     std::cerr << "stiff_scale_benchmark: " << e.what() << "\n";
     return 1;
   }
-  if (!only_sweep) benchmark::RunSpecifiedBenchmarks();
+  if (!only_sweep) {
+    benchmark::RunSpecifiedBenchmarks();
+    print_per_step_summary();
+  }
   benchmark::Shutdown();
   return 0;
 }
