@@ -129,6 +129,17 @@ class OdeSystem {
     });
   }
 
+  // A loop over n independent items (the rows of the implicit methods'
+  // sparse products), body(begin, end) on pieces that cover [0, n) once, on
+  // the threads the system evaluates on.  body must not throw, nor call back
+  // into the system.  The default is one piece on the caller.
+  template <class Body>
+  void for_each_range(std::size_t n, const Body& body) const {
+    run_ranges(n, &body, [](const void* b, std::size_t begin, std::size_t end) {
+      (*static_cast<const Body*>(b))(begin, end);
+    });
+  }
+
   const EvaluationCounts& counts() const { return counts_; }
   void reset_counts() const { counts_ = {}; }
 
@@ -136,6 +147,10 @@ class OdeSystem {
   using PartTask = void (*)(const void* body, std::size_t begin, std::size_t end);
   // for_each_part's loop: task(body, begin, end) over the pieces
   virtual void run_parts(const void* body, PartTask task) const { task(body, 0, dimension()); }
+  // for_each_range's loop: task(body, begin, end) over pieces of [0, n)
+  virtual void run_ranges(std::size_t n, const void* body, PartTask task) const {
+    task(body, 0, n);
+  }
   virtual void evaluate_derivative(double t, std::span<const double> y,
                                    std::span<double> dydt) const = 0;
   // Default: scatter the sparse Jacobian into the dense one.

@@ -14,6 +14,8 @@
 //   - first, the stiffness sweep (stiffness_sweep.hpp: explicit methods at
 //     their stable steps against the linearized form with either Jacobian)
 //     and the profile of one linearized step with either Jacobian;
+//   - the multigrid cases again on 2 threads (N = 32, 64, 128), the
+//     velocity system's products on the system's threads;
 //   - rk4 on N x N stiff cloths, N = 32, 64, 128, on one thread and two
 //     (ParticleSystemOptions::threads): the derivative's loops and rk4's
 //     stage sums split by particles (OdeSystem::for_each_part);
@@ -102,13 +104,13 @@ BENCHMARK_CAPTURE(BM_cvode_bdf_stiff_cloth_32, gmres, "gmres")->Unit(benchmark::
 // Ten steps of dt = 1e-2 on an N x N stiff cloth with one linear solver
 void BM_implicit_stiff_cloth(benchmark::State& state, const char* name, const char* method,
                              const char* linear_solver, const char* preconditioner,
-                             const char* jacobian = "exact") {
+                             const char* jacobian = "exact", unsigned threads = 1) {
   SolveOptions options;
   options.dt = 1e-2;
   options.settings["linear_solver"] = linear_solver;
   options.settings["jacobian"] = jacobian;
   if (*preconditioner) options.settings["preconditioner"] = preconditioner;
-  solve(state, method, options, static_cast<std::size_t>(state.range(0)), 0.1, 1,
+  solve(state, method, options, static_cast<std::size_t>(state.range(0)), 0.1, threads,
         std::string(name) + "/" + std::to_string(state.range(0)));
 }
 #define STIFF_CLOTH_CASE(name, method, linear_solver, ...)                                    \
@@ -133,6 +135,20 @@ STIFF_CLOTH_CASE(linearized_definite_cholesky, "linearized-backward-euler", "spa
 STIFF_CLOTH_CASE(linearized_definite_multigrid, "linearized-backward-euler", "iterative",
                  "multigrid", "definite")
     ->Arg(128);
+// The multigrid cases on 2 threads: the derivative's loops and the Krylov
+// solvers' and the V-cycle's products by rows (sparse_rows.hpp) on the
+// system's team; the 32 x 32 cloth (1022 free particles) is below
+// ParticleSystemOptions::parallel_minimum and runs on one thread
+#define STIFF_CLOTH_2_THREADS_CASE(name, method, jacobian)                                 \
+  BENCHMARK_CAPTURE(BM_implicit_stiff_cloth, name##_2_threads, #name "_2_threads", method, \
+                    "iterative", "multigrid", jacobian, 2u)                                \
+      ->Arg(32)                                                                            \
+      ->Arg(64)                                                                            \
+      ->Arg(128)                                                                           \
+      ->Unit(benchmark::kMillisecond)
+STIFF_CLOTH_2_THREADS_CASE(backward_euler_multigrid, "backward-euler", "exact");
+STIFF_CLOTH_2_THREADS_CASE(linearized_multigrid, "linearized-backward-euler", "exact");
+STIFF_CLOTH_2_THREADS_CASE(linearized_definite_multigrid, "linearized-backward-euler", "definite");
 
 // The 32 x 32 scene as shipped: 2 s of linearized backward Euler at dt = 1e-2.
 // Once the cloth swings, compressed springs make the velocity system
@@ -222,7 +238,7 @@ void print_per_step_summary() {
   };
   const std::vector<int> sizes = {16, 32, 64, 128};
   bool header = false;
-  for (const char* solver : {"multigrid", "sparse_lu"})
+  for (const char* solver : {"multigrid", "sparse_lu", "multigrid_2_threads"})
     for (const int N : sizes)
       if (const double r = ratio(std::string("backward_euler_") + solver + "/" + std::to_string(N),
                                  std::string("linearized_") + solver + "/" + std::to_string(N));
@@ -232,8 +248,10 @@ void print_per_step_summary() {
         std::cout << "  " << solver << ", " << N << " x " << N << ": " << r << "x\n";
       }
   header = false;
-  for (const char* form : {"linearized_multigrid", "linearized_sparse_lu",
-                           "linearized_definite_cholesky", "linearized_definite_multigrid"})
+  for (const char* form :
+       {"linearized_multigrid", "linearized_sparse_lu", "linearized_definite_cholesky",
+        "linearized_definite_multigrid", "linearized_multigrid_2_threads",
+        "linearized_definite_multigrid_2_threads"})
     for (std::size_t i = 0; i + 1 < sizes.size(); ++i)
       if (const double r = ratio(std::string(form) + "/" + std::to_string(sizes[i + 1]),
                                  std::string(form) + "/" + std::to_string(sizes[i]));

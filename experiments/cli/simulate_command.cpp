@@ -36,8 +36,9 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--out", request->out, "Output folder")->capture_default_str();
   command
       ->add_option("--threads", request->threads,
-                   "Threads of the derivative (0: every core; scenes under 2048 free particles "
-                   "use one); the results do not depend on it")
+                   "Threads of the derivative and of the iterative linear solvers' products (0: "
+                   "every core; scenes under 2048 free particles use one); the results do not "
+                   "depend on it")
       ->capture_default_str();
   command->add_flag("--quiet", request->quiet, "No progress on stderr");
   command->callback([request, settings] {

@@ -119,10 +119,12 @@ double jacobi_radius(const Matrix& A, const Eigen::VectorXd& diagonal) {
 
 }  // namespace
 
-bool AlgebraicMultigrid::setup(const Matrix& fine, Eigen::Index block) {
+bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
+                               Eigen::Index block) {
   if (block < 1 || fine.rows() % block != 0) block = 1;
   levels_.clear();
-  fine_ = &fine;   // referenced, not copied
+  fine_ = &fine_rows;  // referenced, not copied
+  const RowLoop& loop = fine_rows.loop();
   Matrix current;  // the coarse matrix of the level being built, below the fine one
   const double fine_nonzeros = static_cast<double>(std::max<Eigen::Index>(fine.nonZeros(), 1));
   double nonzeros = 0.0;
@@ -148,11 +150,13 @@ bool AlgebraicMultigrid::setup(const Matrix& fine, Eigen::Index block) {
     const Eigen::VectorXd weight = omega * diagonal.cwiseInverse();
     Level level;
     Matrix AP0 = A * P0;
-    level.P = P0 - weight.asDiagonal() * AP0;
-    level.P.prune(0.0);
-    level.R = level.P.transpose();
+    Matrix P = P0 - weight.asDiagonal() * AP0;
+    P.prune(0.0);
+    const Matrix R = P.transpose();
+    level.P.assign(P, loop);
+    level.R.assign(R, loop);
     level.smoother_weight = weight;
-    Matrix coarse_A = level.R * (A * level.P);
+    Matrix coarse_A = R * (A * P);
     coarse_A.prune(0.0);
     if (!levels_.empty()) {  // the finest level works on the caller's b and x
       level.x.resize(A.rows());
@@ -160,7 +164,7 @@ bool AlgebraicMultigrid::setup(const Matrix& fine, Eigen::Index block) {
     }
     level.residual.resize(A.rows());
     nonzeros += static_cast<double>(A.nonZeros());
-    if (!levels_.empty()) level.A = std::move(current);  // A refers to current: its last use
+    if (!levels_.empty()) level.A.assign(current, loop);
     levels_.push_back(std::move(level));
     current = std::move(coarse_A);
   }
@@ -184,10 +188,7 @@ bool AlgebraicMultigrid::setup(const Matrix& fine, Eigen::Index block) {
   const Eigen::VectorXd diagonal = A.diagonal();
   if (!(diagonal.array().abs() > 0.0).all() || !diagonal.allFinite()) return false;
   coarsest_weight_ = (4.0 / (3.0 * jacobi_radius(A, diagonal))) * diagonal.cwiseInverse();
-  if (levels_.empty())
-    coarsest_A_ = fine;
-  else
-    coarsest_A_ = std::move(current);
+  coarsest_A_.assign(levels_.empty() ? fine : current, loop);
   return coarsest_weight_.allFinite();
 }
 
@@ -199,35 +200,31 @@ void AlgebraicMultigrid::cycle(std::size_t l, const Eigen::VectorXd& b, Eigen::V
     }
     x = coarsest_weight_.cwiseProduct(b);
     for (int sweep = 1; sweep < coarsest_sweeps; ++sweep) {
-      coarsest_residual_ = b;
-      coarsest_residual_.noalias() -= coarsest_A_ * x;
+      coarsest_A_.residual(b, x, coarsest_residual_);
       x += coarsest_weight_.cwiseProduct(coarsest_residual_);
     }
     return;
   }
   const Level& level = levels_[l];
-  const Matrix& A = l == 0 ? *fine_ : level.A;
+  const SparseRows& A = l == 0 ? *fine_ : level.A;
   Eigen::VectorXd& residual = level.residual;
   // Pre-smoothing from x = 0: the first sweep is x = W b
   x = level.smoother_weight.cwiseProduct(b);
   for (int sweep = 1; sweep < smoothing_sweeps; ++sweep) {
-    residual = b;
-    residual.noalias() -= A * x;
+    A.residual(b, x, residual);
     x += level.smoother_weight.cwiseProduct(residual);
   }
   // Coarse correction: x += P A_c^{-1} R (b - A x)
-  residual = b;
-  residual.noalias() -= A * x;
+  A.residual(b, x, residual);
   const bool last = l + 1 == levels_.size();
   Eigen::VectorXd& coarse_b = last ? coarsest_b_ : levels_[l + 1].b;
   Eigen::VectorXd& coarse_x = last ? coarsest_x_ : levels_[l + 1].x;
-  coarse_b.noalias() = level.R * residual;
+  level.R.multiply(residual, coarse_b);
   cycle(l + 1, coarse_b, coarse_x);
-  x.noalias() += level.P * coarse_x;
+  level.P.add_product(coarse_x, x);
   // Post-smoothing
   for (int sweep = 0; sweep < smoothing_sweeps; ++sweep) {
-    residual = b;
-    residual.noalias() -= A * x;
+    A.residual(b, x, residual);
     x += level.smoother_weight.cwiseProduct(residual);
   }
 }

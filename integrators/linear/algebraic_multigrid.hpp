@@ -21,6 +21,8 @@
 // Apply: one V-cycle from x = 0 with two damped-Jacobi sweeps
 // (weight 4 / (3 rho)) before and after the coarse correction.  The V-cycle is
 // a fixed linear operator, as BiCGSTAB (bicgstab.hpp) requires of a preconditioner.
+// Its products with A, P and R are taken by rows (sparse_rows.hpp), on the
+// threads of the fine matrix's loop where they are large.
 //
 // Its cost grows linearly with the unknowns; on the matrices of implicit
 // steps of elastic scenes, I + h^2 M^-1 K and the like, the number of Krylov
@@ -32,6 +34,7 @@
 #include <vector>
 
 #include "bicgstab.hpp"
+#include "sparse_rows.hpp"
 
 namespace stepwise {
 
@@ -41,10 +44,11 @@ class AlgebraicMultigrid final : public Preconditioner {
 
   // Build the hierarchy for A (square, nonzero diagonal) whose unknowns come
   // in blocks of `block` consecutive ones (the components of a particle),
-  // aggregated together.  False if A has a zero or non-finite diagonal entry
-  // or the coarsest matrix is singular.  A is referenced, not copied: it must
-  // outlive the multigrid's use.
-  bool setup(const Matrix& A, Eigen::Index block = 1);
+  // aggregated together; A_rows is A by rows, whose loop the V-cycle's
+  // products run on.  False if A has a zero or non-finite diagonal entry
+  // or the coarsest matrix is singular.  A_rows is referenced, not copied:
+  // it must outlive the multigrid's use (A need not).
+  bool setup(const Matrix& A, const SparseRows& A_rows, Eigen::Index block = 1);
   // x = V-cycle(b), an approximation of A^{-1} b; allocates nothing.
   void apply(const Eigen::VectorXd& b, Eigen::VectorXd& x) const override;
 
@@ -55,20 +59,20 @@ class AlgebraicMultigrid final : public Preconditioner {
 
  private:
   struct Level {
-    Matrix A;                                // of the coarse levels; the finest is *fine_
-    Matrix P, R;                             // R = P^T
+    SparseRows A;                            // of the coarse levels; the finest is *fine_
+    SparseRows P, R;                         // R = P^T
     Eigen::VectorXd smoother_weight;         // omega / a_ii
     mutable Eigen::VectorXd x, b, residual;  // V-cycle work, sized once (x, b: coarse levels)
   };
   void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
 
-  const Matrix* fine_ = nullptr;
+  const SparseRows* fine_ = nullptr;
   std::vector<Level> levels_;  // fine to coarse, without the coarsest
   // The coarsest level: dense LU up to 500 unknowns, else (coarsening
   // stalled) 10 damped-Jacobi sweeps
   bool coarsest_exact_ = true;
   Eigen::PartialPivLU<Eigen::MatrixXd> coarsest_;
-  Matrix coarsest_A_;
+  SparseRows coarsest_A_;
   Eigen::VectorXd coarsest_weight_;
   mutable Eigen::VectorXd coarsest_b_, coarsest_x_, coarsest_residual_;
   double operator_complexity_ = 1.0;

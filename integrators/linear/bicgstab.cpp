@@ -24,16 +24,14 @@ double KrylovOutcome::start(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   return std::isfinite(b_norm) ? b_norm : 0.0;
 }
 
-void KrylovOutcome::judge(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
-                          const Eigen::VectorXd& x, double b_norm, double tolerance,
-                          Eigen::VectorXd& r) {
-  r = b;
-  r.noalias() -= A * x;
+void KrylovOutcome::judge(const SparseRows& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x,
+                          double b_norm, double tolerance, Eigen::VectorXd& r) {
+  A.residual(b, x, r);
   relative_residual = r.norm() / b_norm;
   converged = relative_residual <= tolerance;
 }
 
-Bicgstab::Outcome Bicgstab::solve(const Eigen::SparseMatrix<double>& A, const Preconditioner& K,
+Bicgstab::Outcome Bicgstab::solve(const SparseRows& A, const Preconditioner& K,
                                   const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                                   int max_iterations) {
   const Eigen::Index n = b.size();
@@ -53,7 +51,7 @@ Bicgstab::Outcome Bicgstab::solve(const Eigen::SparseMatrix<double>& A, const Pr
     while (outcome.iterations < max_iterations) {
       ++outcome.iterations;
       K.apply(p_, y_);
-      v_.noalias() = A * y_;
+      A.multiply(y_, v_);
       const double alpha = rho / r_hat_.dot(v_);
       s_ = r_ - alpha * v_;
       if (s_.norm() <= limit) {
@@ -61,7 +59,7 @@ Bicgstab::Outcome Bicgstab::solve(const Eigen::SparseMatrix<double>& A, const Pr
         break;
       }
       K.apply(s_, z_);
-      t_.noalias() = A * z_;
+      A.multiply(z_, t_);
       const double t_norm2 = t_.squaredNorm();
       const double omega = t_norm2 > 0.0 ? t_.dot(s_) / t_norm2 : 0.0;
       x += alpha * y_ + omega * z_;

@@ -15,6 +15,8 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "sparse_rows.hpp"
+
 namespace stepwise {
 
 // z ~ A^{-1} r: a fixed linear operator.
@@ -46,8 +48,8 @@ struct KrylovOutcome {
   double start(const Eigen::VectorXd& b, Eigen::VectorXd& x);
   // The end: a recurrence's residual drifts from b - A x by round-off, so
   // judge by the true one (r: work space)
-  void judge(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
-             const Eigen::VectorXd& x, double b_norm, double tolerance, Eigen::VectorXd& r);
+  void judge(const SparseRows& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x, double b_norm,
+             double tolerance, Eigen::VectorXd& r);
 };
 
 class Bicgstab {
@@ -55,9 +57,9 @@ class Bicgstab {
   using Outcome = KrylovOutcome;
 
   // Solve A x = b from x = 0 to |b - A x| <= tolerance |b|, at most
-  // max_iterations iterations.
-  Outcome solve(const Eigen::SparseMatrix<double>& A, const Preconditioner& K,
-                const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int max_iterations);
+  // max_iterations iterations; A's products run on its loop's threads.
+  Outcome solve(const SparseRows& A, const Preconditioner& K, const Eigen::VectorXd& b,
+                Eigen::VectorXd& x, double tolerance, int max_iterations);
 
  private:
   Eigen::VectorXd r_, r_hat_, p_, v_, s_, t_, y_, z_;

@@ -4,8 +4,7 @@
 
 namespace stepwise {
 
-ConjugateGradient::Outcome ConjugateGradient::solve(const Eigen::SparseMatrix<double>& A,
-                                                    const Preconditioner& K,
+ConjugateGradient::Outcome ConjugateGradient::solve(const SparseRows& A, const Preconditioner& K,
                                                     const Eigen::VectorXd& b, Eigen::VectorXd& x,
                                                     double tolerance, int max_iterations) {
   const Eigen::Index n = b.size();
@@ -23,7 +22,7 @@ ConjugateGradient::Outcome ConjugateGradient::solve(const Eigen::SparseMatrix<do
     bool definite = true;
     while (outcome.iterations < max_iterations) {
       ++outcome.iterations;
-      q_.noalias() = A * p_;
+      A.multiply(p_, q_);
       const double curvature = p_.dot(q_);
       if (!(curvature > 0.0) || !(rz > 0.0)) {  // A or K is not definite (or NaN)
         definite = false;

@@ -24,9 +24,9 @@ class ConjugateGradient {
   using Outcome = KrylovOutcome;
 
   // Solve A x = b from x = 0 to |b - A x| <= tolerance |b|, at most
-  // max_iterations iterations.
-  Outcome solve(const Eigen::SparseMatrix<double>& A, const Preconditioner& K,
-                const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int max_iterations);
+  // max_iterations iterations; A's products run on its loop's threads.
+  Outcome solve(const SparseRows& A, const Preconditioner& K, const Eigen::VectorXd& b,
+                Eigen::VectorXd& x, double tolerance, int max_iterations);
 
  private:
   Eigen::VectorXd r_, z_, p_, q_;

@@ -7,13 +7,26 @@
 #include <vector>
 
 #include "algebraic_multigrid.hpp"
-#include "block_cholesky.hpp"
 #include "bicgstab.hpp"
+#include "block_cholesky.hpp"
 #include "conjugate_gradient.hpp"
 #include "integrators/fixed_step_method.hpp"
 #include "integrators/solve_support.hpp"
+#include "sparse_rows.hpp"
 
 namespace stepwise {
+namespace {
+
+// The Krylov solvers' and the multigrid's row loops, on the system's threads
+class SystemRowLoop final : public RowLoop {
+ public:
+  const OdeSystem* system = nullptr;
+  void run(std::size_t n, const void* body, Task task) const override {
+    system->for_each_range(n, [&](std::size_t begin, std::size_t end) { task(body, begin, end); });
+  }
+};
+
+}  // namespace
 
 struct ShiftedLinearSolver::Dense {
   std::vector<double> J;  // row-major, as the system gives it
@@ -49,6 +62,10 @@ struct ShiftedLinearSolver::Sparse {
   // The slot of entry (j, i) for each slot of (i, j), -1 where M has none:
   // M is symmetric when every pair of mirrored values agrees
   std::vector<Eigen::Index> mirror;
+  // M by rows for the Krylov solvers and the multigrid, whose products run
+  // on the system's threads
+  SystemRowLoop loop;
+  SparseRows M_rows;
   Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>> lu;
   // Cholesky by the particles' 2 x 2 or 3 x 3 blocks (block_cholesky.hpp),
   // by scalars where the system's blocks are of another size
@@ -190,13 +207,18 @@ void ShiftedLinearSolver::factor(const OdeSystem& system, double t, std::span<co
   if (kind_ == Kind::iterative) {
     if (lu_factorizations_left_ > 0) {
       --lu_factorizations_left_;
-    } else if (preconditioner_ == PreconditionerKind::multigrid ? s.multigrid.setup(s.M, s.block)
-                                                                : s.jacobi.setup(s.M)) {
-      factored_ = Factored::krylov;
-      ++s.krylov_setups;
-      if (s.symmetric) ++s.cg_setups;
-      return;
-    } else {  // a zero diagonal entry or a singular coarse matrix
+    } else {
+      s.loop.system = &system;
+      s.M_rows.assign(s.M, s.loop);
+      if (preconditioner_ == PreconditionerKind::multigrid
+              ? s.multigrid.setup(s.M, s.M_rows, s.block)
+              : s.jacobi.setup(s.M)) {
+        factored_ = Factored::krylov;
+        ++s.krylov_setups;
+        if (s.symmetric) ++s.cg_setups;
+        return;
+      }
+      // a zero diagonal entry or a singular coarse matrix
       ++s.lu_fallbacks;
       lu_factorizations_left_ = lu_after_fallback;
     }
@@ -434,8 +456,8 @@ void ShiftedLinearSolver::solve(std::span<const double> b, std::span<double> x, 
         (preconditioner_ == PreconditionerKind::multigrid ? multigrid_budget : jacobi_budget) *
         (s.symmetric ? 2 : 1);
     const KrylovOutcome outcome = s.symmetric
-                                      ? s.cg.solve(s.M, K, s.r, s.z, forcing, budget)
-                                      : s.krylov.solve(s.M, K, s.r, s.z, forcing, budget);
+                                      ? s.cg.solve(s.M_rows, K, s.r, s.z, forcing, budget)
+                                      : s.krylov.solve(s.M_rows, K, s.r, s.z, forcing, budget);
     s.krylov_iterations += static_cast<std::uint64_t>(outcome.iterations);
     if (!outcome.converged) {
       ++s.lu_fallbacks;

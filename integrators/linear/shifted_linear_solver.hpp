@@ -42,6 +42,9 @@
 // definite: the sparse kind factors it by Cholesky, and the iterative kind
 // solves it by CG (conjugate_gradient.hpp) with the same multigrid, whose
 // V-cycle is symmetric (R = P^T, as many Jacobi sweeps after as before).
+// The Krylov solvers' and the V-cycle's matrix products run by rows on the
+// system's threads (OdeSystem::for_each_range, sparse_rows.hpp), each row
+// summed in one thread's order: any thread count gives the same bits.
 
 #include <memory>
 #include <span>

@@ -86,6 +86,13 @@ class ParticleSystemD final : public ParticleSystem {
       task(body, half + D * begin, half + D * end);
     });
   }
+  void run_ranges(std::size_t n, const void* body, PartTask task) const override {
+    if (!team_) {
+      task(body, 0, n);
+      return;
+    }
+    team_->run(n, [&](std::size_t begin, std::size_t end) { task(body, begin, end); });
+  }
   const std::vector<std::string>& effects() const override { return effect_names_; }
 
   void initial_state(std::span<double> y0) const override {

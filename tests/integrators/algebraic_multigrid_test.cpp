@@ -6,30 +6,13 @@
 
 #include "integrators/linear/bicgstab.hpp"
 #include "integrators/linear/conjugate_gradient.hpp"
+#include "laplacian.hpp"
 
 using namespace stepwise;
 using Matrix = AlgebraicMultigrid::Matrix;
+using stepwise::testing::laplacian;
 
 namespace {
-
-// The 5-point Laplacian on an N x N grid (Dirichlet boundary): condition
-// number ~ (4/pi^2) N^2, so Jacobi-preconditioned Krylov needs ~N iterations,
-// while a multigrid cycle reduces the error by a factor independent of N.
-Matrix laplacian(int N) {
-  std::vector<Eigen::Triplet<double>> entries;
-  const auto at = [N](int i, int j) { return i * N + j; };
-  for (int i = 0; i < N; ++i)
-    for (int j = 0; j < N; ++j) {
-      entries.emplace_back(at(i, j), at(i, j), 4.0);
-      if (i > 0) entries.emplace_back(at(i, j), at(i - 1, j), -1.0);
-      if (i + 1 < N) entries.emplace_back(at(i, j), at(i + 1, j), -1.0);
-      if (j > 0) entries.emplace_back(at(i, j), at(i, j - 1), -1.0);
-      if (j + 1 < N) entries.emplace_back(at(i, j), at(i, j + 1), -1.0);
-    }
-  Matrix A(N * N, N * N);
-  A.setFromTriplets(entries.begin(), entries.end());
-  return A;
-}
 
 // Average residual reduction per V-cycle of x <- x + V(b - A x) over 10 cycles
 double contraction(const Matrix& A, const AlgebraicMultigrid& multigrid) {
@@ -49,8 +32,9 @@ TEST_CASE("a multigrid V-cycle contracts the error by less than half at every gr
           "[numeric][linear][multigrid]") {
   for (const int N : {32, 64, 128}) {
     const Matrix A = laplacian(N);
+    const SparseRows A_rows(A);
     AlgebraicMultigrid multigrid;
-    REQUIRE(multigrid.setup(A));
+    REQUIRE(multigrid.setup(A, A_rows));
     INFO("N = " << N << ", levels " << multigrid.levels() << ", operator complexity "
                 << multigrid.operator_complexity());
     CHECK(multigrid.levels() >= 2);
@@ -68,15 +52,16 @@ TEST_CASE("BiCGSTAB's iterations stay flat with the multigrid and grow with N un
   Bicgstab krylov;
   for (const int N : {32, 128}) {
     const Matrix A = laplacian(N);
+    const SparseRows A_rows(A);
     const Eigen::VectorXd b = Eigen::VectorXd::Ones(A.rows());
     AlgebraicMultigrid multigrid;
     JacobiPreconditioner jacobi;
-    REQUIRE(multigrid.setup(A));
+    REQUIRE(multigrid.setup(A, A_rows));
     REQUIRE(jacobi.setup(A));
     for (const Preconditioner* K : {static_cast<const Preconditioner*>(&multigrid),
                                     static_cast<const Preconditioner*>(&jacobi)}) {
       Eigen::VectorXd x;
-      const Bicgstab::Outcome outcome = krylov.solve(A, *K, b, x, 1e-10, 1000);
+      const Bicgstab::Outcome outcome = krylov.solve(A_rows, *K, b, x, 1e-10, 1000);
       REQUIRE(outcome.converged);
       // The reported residual is the true one
       CHECK((A * x - b).norm() <= 1e-10 * b.norm());
@@ -104,9 +89,10 @@ TEST_CASE("the multigrid V-cycle is symmetric, and CG with it solves the Laplaci
   ConjugateGradient cg;
   for (const int N : {32, 128}) {
     const Matrix A = laplacian(N);
+    const SparseRows A_rows(A);
     AlgebraicMultigrid multigrid;
     JacobiPreconditioner jacobi;
-    REQUIRE(multigrid.setup(A));
+    REQUIRE(multigrid.setup(A, A_rows));
     REQUIRE(jacobi.setup(A));
     const Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0).array().sin();
     const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(A.rows(), 0.0, 7.0).array().cos();
@@ -119,7 +105,7 @@ TEST_CASE("the multigrid V-cycle is symmetric, and CG with it solves the Laplaci
     for (const Preconditioner* K : {static_cast<const Preconditioner*>(&multigrid),
                                     static_cast<const Preconditioner*>(&jacobi)}) {
       Eigen::VectorXd x;
-      const ConjugateGradient::Outcome outcome = cg.solve(A, *K, b, x, 1e-10, 1000);
+      const ConjugateGradient::Outcome outcome = cg.solve(A_rows, *K, b, x, 1e-10, 1000);
       REQUIRE(outcome.converged);
       CHECK((A * x - b).norm() <= 1e-10 * b.norm());
       (K == &multigrid ? multigrid_iterations : jacobi_iterations).push_back(outcome.iterations);
@@ -144,7 +130,7 @@ TEST_CASE("CG stops, not converged, where the matrix is not definite", "[numeric
   ConjugateGradient cg;
   Eigen::VectorXd x;
   const ConjugateGradient::Outcome outcome =
-      cg.solve(A, identity, Eigen::Vector3d::Ones(), x, 1e-12, 100);
+      cg.solve(SparseRows(A), identity, Eigen::Vector3d::Ones(), x, 1e-12, 100);
   CHECK_FALSE(outcome.converged);
   CHECK(outcome.iterations == 1);
   CHECK(x == Eigen::Vector3d::Zero());
@@ -169,11 +155,12 @@ TEST_CASE("BiCGSTAB solves a nonsymmetric system and says when it stops short",
   REQUIRE(jacobi.setup(A));
   Bicgstab krylov;
   Eigen::VectorXd x;
-  const Bicgstab::Outcome solved = krylov.solve(A, jacobi, b, x, 1e-12, 2000);
+  const SparseRows A_rows(A);
+  const Bicgstab::Outcome solved = krylov.solve(A_rows, jacobi, b, x, 1e-12, 2000);
   CHECK(solved.converged);
   CHECK((A * x - b).norm() <= 1e-12 * b.norm());
   // Three iterations cannot get there: not converged, with the residual reached
-  const Bicgstab::Outcome short_of = krylov.solve(A, jacobi, b, x, 1e-12, 3);
+  const Bicgstab::Outcome short_of = krylov.solve(A_rows, jacobi, b, x, 1e-12, 3);
   CHECK_FALSE(short_of.converged);
   CHECK(short_of.iterations == 3);
   CHECK(short_of.relative_residual > 1e-12);
@@ -192,14 +179,16 @@ TEST_CASE("blocks of unknowns are aggregated together", "[numeric][linear][multi
                              static_cast<int>(2 * j + component), it.value());
   Matrix A(2 * L.rows(), 2 * L.cols());
   A.setFromTriplets(entries.begin(), entries.end());
+  const SparseRows A_rows(A);
   AlgebraicMultigrid multigrid;
-  REQUIRE(multigrid.setup(A, 2));
+  REQUIRE(multigrid.setup(A, A_rows, 2));
   CHECK(contraction(A, multigrid) < 0.5);
 }
 
 TEST_CASE("the multigrid refuses a matrix with a zero diagonal entry", "[linear][multigrid]") {
   Matrix A = laplacian(24);
   A.coeffRef(5, 5) = 0.0;
+  const SparseRows A_rows(A);
   AlgebraicMultigrid multigrid;
-  CHECK_FALSE(multigrid.setup(A));
+  CHECK_FALSE(multigrid.setup(A, A_rows));
 }

@@ -3,6 +3,7 @@
 // in the one-thread order, and the methods' element-wise stage sums do not
 // depend on how the state is split (OdeSystem::for_each_part).
 #include <catch2/catch.hpp>
+#include <map>
 #include <numeric>
 #include <stdexcept>
 
@@ -117,6 +118,46 @@ TEST_CASE("explicit methods step a threaded cloth to the bits of one thread",
     REQUIRE(make_method(method)->integrate(*two, 0.0, 5e-3, y2, options).status == SolveStatus::ok);
     CHECK(y1 == y2);
     CHECK(y1 != stirred_state(*one));  // it moved
+  }
+}
+
+TEST_CASE("implicit methods' Krylov solves on a threaded cloth give the bits of one thread",
+          "[unit][particles][threads]") {
+  // The velocity system's products by rows (sparse_rows.hpp) on the
+  // system's threads: BiCGSTAB with the multigrid (Newton's backward Euler),
+  // with Jacobi, and CG with the multigrid on the definite form
+  const Scene scene = hanging_cloth(48);
+  const auto one = make_particle_system(scene, {.threads = 1});
+  const auto two = make_particle_system(scene, {.threads = 2});
+  struct Case {
+    const char* method;
+    std::map<std::string, std::string> settings;
+  };
+  const std::vector<Case> cases = {
+      {"backward-euler", {{"linear_solver", "iterative"}}},
+      {"linearized-backward-euler", {{"linear_solver", "iterative"}, {"preconditioner", "jacobi"}}},
+      {"linearized-backward-euler", {{"linear_solver", "iterative"}, {"jacobian", "definite"}}}};
+  for (const Case& c : cases) {
+    INFO(c.method << " " << c.settings.rbegin()->first << " = " << c.settings.rbegin()->second);
+    SolveOptions options;
+    options.dt = 1e-3;
+    options.settings = c.settings;
+    // From rest: gravity stretches the springs, so the velocity systems stay
+    // definite and no solve falls back to the LU
+    std::vector<double> y1(one->dimension());
+    one->initial_state(y1);
+    std::vector<double> y2 = y1;
+    const SolveResult r1 = make_method(c.method)->integrate(*one, 0.0, 4e-3, y1, options);
+    const SolveResult r2 = make_method(c.method)->integrate(*two, 0.0, 4e-3, y2, options);
+    REQUIRE(r1.status == SolveStatus::ok);
+    REQUIRE(r2.status == SolveStatus::ok);
+    // The Krylov solver ran, with the same iterations
+    INFO(r1.statistics.jacobian_source);
+    CHECK_THAT(r1.statistics.jacobian_source, Catch::Matchers::Contains("CG"));
+    CHECK(r1.statistics.jacobian_source == r2.statistics.jacobian_source);
+    CHECK(r1.statistics.newton_iterations == r2.statistics.newton_iterations);
+    CHECK_THAT(r1.statistics.jacobian_source, !Catch::Matchers::Contains("LU"));
+    CHECK(y1 == y2);
   }
 }
 

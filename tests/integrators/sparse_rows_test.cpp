@@ -1,0 +1,123 @@
+// The sparse products by rows (sparse_rows.hpp) and the Krylov solvers and
+// multigrid built on them: each row's sum runs left to right from its start
+// value, as Eigen's column-major product adds to that row, so every split of
+// the rows over threads gives Eigen's bits, and so does one thread.
+#include "integrators/linear/sparse_rows.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+#include "integrators/linear/algebraic_multigrid.hpp"
+#include "integrators/linear/bicgstab.hpp"
+#include "laplacian.hpp"
+
+using namespace stepwise;
+using Matrix = Eigen::SparseMatrix<double>;
+using stepwise::testing::laplacian;
+
+namespace {
+
+// Rows on real threads in uneven pieces ([0, n/7), [n/7, n/2), [n/2, n)),
+// the last piece started first; counts the loops it ran
+class UnevenThreads final : public RowLoop {
+ public:
+  mutable std::atomic<int> loops{0};
+  void run(std::size_t n, const void* body, Task task) const override {
+    ++loops;
+    const std::size_t cut[] = {0, n / 7, n / 2, n};
+    std::vector<std::thread> threads;
+    for (int piece = 2; piece >= 0; --piece)
+      threads.emplace_back([=] { task(body, cut[piece], cut[piece + 1]); });
+    for (std::thread& thread : threads) thread.join();
+  }
+};
+
+// n x n, nonsymmetric, about 12 entries a row over six orders of magnitude
+// (so the order of a row's sum shows in its last bits)
+Matrix scattered(int n) {
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int i = 0; i < n; ++i) {
+    entries.emplace_back(i, i, 4.0 + std::sin(i));
+    for (int k = 1; k <= 11; ++k) {
+      const int j = static_cast<int>((static_cast<long>(i) * 7919 + k * 104729) % n);
+      entries.emplace_back(i, j, std::pow(10.0, (k % 7) - 3) * std::cos(i + 3.0 * k));
+    }
+  }
+  Matrix A(n, n);
+  A.setFromTriplets(entries.begin(), entries.end());
+  return A;
+}
+
+}  // namespace
+
+TEST_CASE("products by rows have the bits of Eigen's, on one thread and split over three",
+          "[unit][linear][threads]") {
+  const Matrix A = scattered(3000);
+  REQUIRE(A.nonZeros() >= SparseRows::parallel_nonzeros);
+  const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(3000, -2.0, 3.0).array().sin();
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(3000, 0.5, 1.5).array().exp();
+  Eigen::VectorXd expected_product = A * x;
+  Eigen::VectorXd expected_sum = b;
+  expected_sum.noalias() += A * x;
+  Eigen::VectorXd expected_residual = b;
+  expected_residual.noalias() -= A * x;
+
+  // A row summed right to left differs from Eigen's somewhere: the
+  // comparisons below see the order, not only the value
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> rows = A;
+  bool order_shows = false;
+  for (Eigen::Index i = 0; i < rows.rows() && !order_shows; ++i) {
+    double backwards = 0.0;
+    for (int k = rows.outerIndexPtr()[i + 1] - 1; k >= rows.outerIndexPtr()[i]; --k)
+      backwards += rows.valuePtr()[k] * x[rows.innerIndexPtr()[k]];
+    order_shows = backwards != expected_product[i];
+  }
+  REQUIRE(order_shows);
+
+  const UnevenThreads threads;
+  for (const RowLoop* loop : {&one_thread(), static_cast<const RowLoop*>(&threads)}) {
+    const SparseRows M(A, *loop);
+    Eigen::VectorXd product, sum = b, residual;
+    M.multiply(x, product);
+    M.add_product(x, sum);
+    M.residual(b, x, residual);
+    CHECK(product == expected_product);
+    CHECK(sum == expected_sum);
+    CHECK(residual == expected_residual);
+  }
+  CHECK(threads.loops == 3);
+  // Below 20000 nonzeros a product stays on the caller
+  const SparseRows small(scattered(100), threads);
+  Eigen::VectorXd y;
+  small.multiply(Eigen::VectorXd::Ones(100), y);
+  CHECK(threads.loops == 3);
+}
+
+TEST_CASE("BiCGSTAB with the multigrid on three threads has the bits of one thread",
+          "[unit][linear][multigrid][threads]") {
+  // 128^2 unknowns: the fine level's and the first coarse level's products
+  // are above the threshold, the coarsest below
+  const Matrix A = laplacian(128);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 1.0).array().cos();
+  const UnevenThreads threads;
+  std::vector<Eigen::VectorXd> solutions;
+  std::vector<int> iterations;
+  for (const RowLoop* loop : {&one_thread(), static_cast<const RowLoop*>(&threads)}) {
+    const SparseRows A_rows(A, *loop);
+    AlgebraicMultigrid multigrid;
+    REQUIRE(multigrid.setup(A, A_rows));
+    Bicgstab krylov;
+    Eigen::VectorXd x;
+    const Bicgstab::Outcome outcome = krylov.solve(A_rows, multigrid, b, x, 1e-10, 100);
+    REQUIRE(outcome.converged);
+    solutions.push_back(x);
+    iterations.push_back(outcome.iterations);
+  }
+  CHECK(threads.loops > 0);
+  CHECK(iterations[0] == iterations[1]);
+  CHECK(solutions[0] == solutions[1]);
+}
