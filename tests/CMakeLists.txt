@@ -14,7 +14,11 @@ function(stepwise_add_test_program name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   # Tests read the example scenes from the source tree
   target_compile_definitions(${name} PRIVATE STEPWISE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Each test runs by its name; --warn NoTests fails a name that matches no
+  # test (a name with a ';' or an unclosed '[' is split or merged by CMake's
+  # lists, and then runs nothing): test names hold neither
   catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                       EXTRA_ARGS --warn NoTests
                        PROPERTIES ENVIRONMENT "STEPWISE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 

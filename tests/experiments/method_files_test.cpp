@@ -127,7 +127,8 @@ TEST_CASE("every mistake in a method file is refused with file:line:column",
 }
 
 TEST_CASE(
-    "an inconsistent table is accepted with a warning; so is a claimed order the conditions do not "
+    "an inconsistent table is accepted with a warning, and so is a claimed order the conditions do "
+    "not "
     "give",
     "[unit][method-file]") {
   // c_2 = 1/2 while row 2 of A sums to 2/3

@@ -53,7 +53,8 @@ TEST_CASE("errors at the round-off floor or below the reference's error are left
     CHECK((against.status[i] == PointStatus::below_reference) == (error[i] <= 1e-10));
 }
 
-TEST_CASE("large steps before the asymptotic range are outside it; the fit stands", "[unit][order]") {
+TEST_CASE("large steps before the asymptotic range are outside it, and the fit stands",
+          "[unit][order]") {
   // error = dt (1 + 50 dt^2): order 1 as dt -> 0, bending upward at large dt
   const std::vector<double> dt = halving(1.0, 10);
   std::vector<double> error;

@@ -9,7 +9,7 @@ using namespace stepwise;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
-TEST_CASE("measured real-axis stability thresholds: euler, heun, midpoint 2; rk4 2.785",
+TEST_CASE("measured real-axis stability thresholds: euler, heun, midpoint 2, rk4 2.785",
           "[numeric][stability]") {
   // |R(-x)| = 1 at x = 2 for 1 + z and 1 + z + z^2/2; at x = 2.7853 for RK4's
   // quartic (Hairer & Wanner, Solving ODEs II, Fig. IV.2.1)

@@ -87,7 +87,7 @@ TEST_CASE("implicit methods never grow on x' = -k x, up to k dt = 1000 (A-stabil
   CHECK(std::isinf(threshold));
 }
 
-TEST_CASE("backward Euler damps stiff modes (L-stable); the trapezoidal rule rings",
+TEST_CASE("backward Euler damps stiff modes (L-stable), the trapezoidal rule rings",
           "[numeric][stability]") {
   // At k dt = 1e4: R_BE = 1/(1 + 1e4) ~ 1e-4, |R_trap| = (1e4/2 - 1)/(1e4/2 + 1) ~ 0.9996
   CHECK_THAT(measured_amplification("backward-euler", 10.0, 1e4, 4),

@@ -102,7 +102,7 @@ TEST_CASE("a perturbed table loses exactly the orders it should", "[unit][theory
   }
 }
 
-TEST_CASE("R(z) of a table, exactly: RK4 and Dormand-Prince; their intervals on both axes",
+TEST_CASE("R(z) of a table, exactly: RK4 and Dormand-Prince, and their intervals on both axes",
           "[unit][theory]") {
   const StabilityFunction R = stability_function(rk4);
   REQUIRE(R.numerator.size() == 5);
@@ -195,7 +195,7 @@ TEST_CASE("multistep theory: error constants of Adams and BDF, the root conditio
   CHECK(bdf7.intervals.real_limit == 0.0);
 }
 
-TEST_CASE("rationals: p/q, integers and decimals are exact; anything else is refused",
+TEST_CASE("rationals: p/q, integers and decimals are exact, anything else is refused",
           "[unit][theory]") {
   CHECK(rational_coefficient("2/4").exact == "1/2");
   CHECK(rational_coefficient("-5/12").exact == "-5/12");

@@ -121,7 +121,7 @@ TEST_CASE("a GSL Jacobian method refuses a system without a Jacobian before it s
   CHECK(find_method(method).info.needs_jacobian);
 }
 
-TEST_CASE("GSL's multistep methods are adaptive only; the one-step ones take dt or tolerances",
+TEST_CASE("GSL's multistep methods are adaptive only, the one-step ones take dt or tolerances",
           "[unit][gsl]") {
   Dahlquist problem;
   std::vector<double> y{1.0};
@@ -143,9 +143,10 @@ TEST_CASE("an exception in the derivative crosses GSL's C callback and is rethro
   CHECK_THROWS_AS(make_method(method)->integrate(decay, 0.0, 1.0, y, options), std::domain_error);
 }
 
-TEST_CASE("a non-finite derivative makes an adaptive one-step GSL method retry with half the "
-          "step; a fixed step cannot retry and fails with GSL's message and the time",
-          "[unit][gsl]") {
+TEST_CASE(
+    "a non-finite derivative makes an adaptive one-step GSL method retry with half the "
+    "step, and a fixed step cannot retry and fails with GSL's message and the time",
+    "[unit][gsl]") {
   const std::string method = GENERATE("gsl:rkf45", "gsl:rk8pd");
   GlitchingDecay adaptive(10);
   std::vector<double> y{1.0};

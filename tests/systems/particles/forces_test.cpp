@@ -13,7 +13,7 @@ using namespace stepwise::particles;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
-TEST_CASE("the state views read y = [positions; velocities] particle by particle",
+TEST_CASE("the state views read y = (positions, velocities) particle by particle",
           "[unit][particles]") {
   // Two particles in 2D: y = [p_0, p_1, v_0, v_1]
   std::vector<double> y{1, 2, 3, 4, 5, 6, 7, 8};
