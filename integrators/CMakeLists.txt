@@ -29,6 +29,11 @@ add_library(stepwise::own_methods ALIAS stepwise_own_methods)
 target_link_libraries(stepwise_own_methods
   PUBLIC stepwise::ode_system
   PRIVATE $<BUILD_INTERFACE:stepwise::warnings> Eigen3::Eigen)
+# The products by rows keep the bits of one thread, and of Eigen's product,
+# only if no compiler fuses a product into an add (FMA) on one path and not
+# the other (as for the particles' threaded sums)
+set_source_files_properties(linear/sparse_rows.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>")
 
 # The lab's WebAssembly build (experiments/lab/) takes our own methods only:
 # no exact rationals (GMP), no SUNDIALS, no GSL.

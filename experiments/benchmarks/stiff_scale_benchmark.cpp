@@ -145,6 +145,7 @@ STIFF_CLOTH_CASE(linearized_definite_multigrid, "linearized-backward-euler", "it
       ->Arg(32)                                                                            \
       ->Arg(64)                                                                            \
       ->Arg(128)                                                                           \
+      ->UseRealTime()                                                                      \
       ->Unit(benchmark::kMillisecond)
 STIFF_CLOTH_2_THREADS_CASE(backward_euler_multigrid, "backward-euler", "exact");
 STIFF_CLOTH_2_THREADS_CASE(linearized_multigrid, "linearized-backward-euler", "exact");
@@ -182,6 +183,7 @@ BENCHMARK(BM_rk4_stiff_cloth_threads)
     ->Args({64, 2})
     ->Args({128, 1})
     ->Args({128, 2})
+    ->UseRealTime()  // the counters' rates by wall time: the workers' time is not the caller's
     ->Unit(benchmark::kMillisecond);
 
 // The stiffness sweep and the step profile (stiffness_sweep.hpp), printed,

@@ -1,6 +1,7 @@
 #include "algebraic_multigrid.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -106,11 +107,12 @@ int aggregate(const Graph& graph, std::vector<int>& of) {
 
 // rho(D^-1 A) by 15 power iterations, raised 10% to be on the safe side (a
 // smoother weight above 2 / rho would amplify the stiffest error components)
-double jacobi_radius(const Matrix& A, const Eigen::VectorXd& diagonal) {
-  Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(A.rows(), 1.0, 2.0), y(A.rows());
+double jacobi_radius(const SparseRows& A, const Eigen::VectorXd& diagonal) {
+  Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(A.rows(), 1.0, 2.0), y(A.rows()), Ax(A.rows());
   double rho = 0.0;
   for (int k = 0; k < 15; ++k) {
-    y = (A * x).cwiseQuotient(diagonal);
+    A.multiply(x, Ax);
+    y = Ax.cwiseQuotient(diagonal);
     rho = y.norm() / x.norm();
     x = y / y.norm();
   }
@@ -121,15 +123,18 @@ double jacobi_radius(const Matrix& A, const Eigen::VectorXd& diagonal) {
 
 bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
                                Eigen::Index block) {
+  assert(fine_rows.rows() == fine.rows() && fine_rows.nonzeros() == fine.nonZeros());
   if (block < 1 || fine.rows() % block != 0) block = 1;
   levels_.clear();
-  fine_ = &fine_rows;  // referenced, not copied
+  levels_.reserve(max_levels);  // levels are built in place: no reallocation moves them
+  fine_ = &fine_rows;           // referenced, not copied
   const RowLoop& loop = fine_rows.loop();
   Matrix current;  // the coarse matrix of the level being built, below the fine one
   const double fine_nonzeros = static_cast<double>(std::max<Eigen::Index>(fine.nonZeros(), 1));
   double nonzeros = 0.0;
   while (true) {
-    const Matrix& A = levels_.empty() ? fine : current;
+    const bool finest = levels_.empty();
+    const Matrix& A = finest ? fine : current;
     if (A.rows() <= coarsest_size || levels_.size() + 1 >= max_levels) break;
     const Eigen::VectorXd diagonal = A.diagonal();
     if (!(diagonal.array().abs() > 0.0).all() || !diagonal.allFinite()) return false;
@@ -146,9 +151,10 @@ bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
         indicator.emplace_back(static_cast<int>(i), static_cast<int>(a * block + i % block), 1.0);
     Matrix P0(A.rows(), coarse);
     P0.setFromTriplets(indicator.begin(), indicator.end());
-    const double omega = 4.0 / (3.0 * jacobi_radius(A, diagonal));
+    Level& level = levels_.emplace_back();
+    if (!finest) level.A.assign(current, loop);
+    const double omega = 4.0 / (3.0 * jacobi_radius(finest ? fine_rows : level.A, diagonal));
     const Eigen::VectorXd weight = omega * diagonal.cwiseInverse();
-    Level level;
     Matrix AP0 = A * P0;
     Matrix P = P0 - weight.asDiagonal() * AP0;
     P.prune(0.0);
@@ -158,15 +164,13 @@ bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
     level.smoother_weight = weight;
     Matrix coarse_A = R * (A * P);
     coarse_A.prune(0.0);
-    if (!levels_.empty()) {  // the finest level works on the caller's b and x
+    if (!finest) {  // the finest level works on the caller's b and x
       level.x.resize(A.rows());
       level.b.resize(A.rows());
     }
     level.residual.resize(A.rows());
     nonzeros += static_cast<double>(A.nonZeros());
-    if (!levels_.empty()) level.A.assign(current, loop);
-    levels_.push_back(std::move(level));
-    current = std::move(coarse_A);
+    current.swap(coarse_A);  // A refers to current: its last use (Eigen's swap copies nothing)
   }
   const Matrix& A = levels_.empty() ? fine : current;
   nonzeros += static_cast<double>(A.nonZeros());
@@ -187,8 +191,8 @@ bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
   // diagonal dominates, so Jacobi sweeps stand in for the coarse solve
   const Eigen::VectorXd diagonal = A.diagonal();
   if (!(diagonal.array().abs() > 0.0).all() || !diagonal.allFinite()) return false;
-  coarsest_weight_ = (4.0 / (3.0 * jacobi_radius(A, diagonal))) * diagonal.cwiseInverse();
-  coarsest_A_.assign(levels_.empty() ? fine : current, loop);
+  coarsest_A_.assign(A, loop);
+  coarsest_weight_ = (4.0 / (3.0 * jacobi_radius(coarsest_A_, diagonal))) * diagonal.cwiseInverse();
   return coarsest_weight_.allFinite();
 }
 

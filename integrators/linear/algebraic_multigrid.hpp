@@ -49,6 +49,7 @@ class AlgebraicMultigrid final : public Preconditioner {
   // or the coarsest matrix is singular.  A_rows is referenced, not copied:
   // it must outlive the multigrid's use (A need not).
   bool setup(const Matrix& A, const SparseRows& A_rows, Eigen::Index block = 1);
+  bool setup(const Matrix&, SparseRows&&, Eigen::Index = 1) = delete;  // A_rows is referenced
   // x = V-cycle(b), an approximation of A^{-1} b; allocates nothing.
   void apply(const Eigen::VectorXd& b, Eigen::VectorXd& x) const override;
 

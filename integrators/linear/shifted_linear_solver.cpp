@@ -20,7 +20,7 @@ namespace {
 // The Krylov solvers' and the multigrid's row loops, on the system's threads
 class SystemRowLoop final : public RowLoop {
  public:
-  const OdeSystem* system = nullptr;
+  const OdeSystem* system = nullptr;  // set by each factorization, for its solves
   void run(std::size_t n, const void* body, Task task) const override {
     system->for_each_range(n, [&](std::size_t begin, std::size_t end) { task(body, begin, end); });
   }
@@ -40,10 +40,15 @@ struct ShiftedLinearSolver::Dense {
 // second-order system, else A dy = b itself.  The column ordering (SparseLU's
 // analyzePattern) is recomputed only when the Jacobian's pattern changes, as
 // it does when contacts come and go, and so is Cholesky's analysis.  The LU
-// and the multigrid setup allocate inside Eigen; Cholesky's factorization,
-// its solves and the Krylov solves allocate nothing.
+// and the multigrid setup allocate inside Eigen; M by rows (M_rows) reuses
+// its arrays; Cholesky's factorization, its solves and the Krylov solves
+// allocate nothing.
 struct ShiftedLinearSolver::Sparse {
   using Matrix = Eigen::SparseMatrix<double>;
+  // Not copied: M_rows refers to loop, and the multigrid to M_rows
+  Sparse() = default;
+  Sparse(const Sparse&) = delete;
+  Sparse& operator=(const Sparse&) = delete;
   SparseMatrixCsr J;
   double c = 0.0;
   std::size_t half = 0;    // m of y = [x; v] when M is the velocity system, else 0

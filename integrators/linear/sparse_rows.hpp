@@ -1,37 +1,22 @@
 #pragma once
 // A sparse matrix by rows, and the three products the Krylov solvers and the
 // multigrid take with it: y = A x, y += A x and r = b - A x.  Large ones
-// (20000 nonzeros and more: Eigen's threshold for its own parallel product,
-// Eigen/src/SparseCore/SparseDenseProduct.h) split their rows over the
-// threads of a RowLoop.  Each row's sum runs over its columns left to right
-// from its start value (0, y_i or b_i), the order in which Eigen's product
-// of a column-major matrix adds to that row: so one thread and any split
-// give the bits of Eigen's A * x.
+// (20000 nonzeros and more, about Eigen's threshold for its own parallel
+// product of a row-major matrix, Eigen/src/SparseCore/SparseDenseProduct.h)
+// split their rows over the threads of a RowLoop (row_loop.hpp).  Each
+// row's sum runs over its columns left to right from its start value (0,
+// y_i or b_i), the order in which Eigen's product of a column-major matrix
+// adds to that row: so one thread and any split give the bits of Eigen's
+// A * x (compiled without fused multiply-adds, integrators/CMakeLists.txt).
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <cstddef>
+#include <vector>
+
+#include "row_loop.hpp"
 
 namespace stepwise {
-
-// Where a loop over independent rows runs: body(begin, end) on pieces that
-// cover [0, n) once, perhaps on several threads at once.  body must not
-// throw.  This one runs the whole loop on the caller.
-class RowLoop {
- public:
-  virtual ~RowLoop() = default;
-  template <class Body>
-  void operator()(std::size_t n, const Body& body) const {
-    run(n, &body, [](const void* b, std::size_t begin, std::size_t end) {
-      (*static_cast<const Body*>(b))(begin, end);
-    });
-  }
-  using Task = void (*)(const void* body, std::size_t begin, std::size_t end);
-  virtual void run(std::size_t n, const void* body, Task task) const { task(body, 0, n); }
-};
-
-// The loop on the caller alone
-const RowLoop& one_thread();
 
 class SparseRows {
  public:
@@ -43,12 +28,16 @@ class SparseRows {
   explicit SparseRows(const Eigen::SparseMatrix<double>& A, const RowLoop& loop = one_thread()) {
     assign(A, loop);
   }
+  SparseRows(const Eigen::SparseMatrix<double>&, RowLoop&&) = delete;  // the loop is referenced
+  // The same, into this one's arrays: a matrix of no more nonzeros than an
+  // earlier one allocates nothing (the implicit methods assign each new
+  // Jacobian's matrix)
   void assign(const Eigen::SparseMatrix<double>& A, const RowLoop& loop = one_thread());
+  void assign(const Eigen::SparseMatrix<double>&, RowLoop&&) = delete;
 
-  Eigen::Index rows() const { return A_.rows(); }
-  Eigen::Index cols() const { return A_.cols(); }
-  Eigen::Index nonzeros() const { return A_.nonZeros(); }
-  const Eigen::SparseMatrix<double, Eigen::RowMajor>& matrix() const { return A_; }
+  Eigen::Index rows() const { return rows_; }
+  Eigen::Index cols() const { return cols_; }
+  Eigen::Index nonzeros() const { return static_cast<Eigen::Index>(value_.size()); }
   const RowLoop& loop() const { return *loop_; }
 
   // y = A x
@@ -62,7 +51,11 @@ class SparseRows {
   template <class Row>
   void over_rows(const Row& row) const;
 
-  Eigen::SparseMatrix<double, Eigen::RowMajor> A_;
+  // Compressed rows: row i's entries are [start_[i], start_[i + 1]) of
+  // column_ and value_, by increasing column
+  Eigen::Index rows_ = 0, cols_ = 0;
+  std::vector<int> start_, column_, next_;  // next_: assign's work, one per row
+  std::vector<double> value_;
   const RowLoop* loop_ = &one_thread();
 };
 

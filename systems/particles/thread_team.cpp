@@ -1,5 +1,6 @@
 #include "thread_team.hpp"
 
+#include <cassert>
 #include <exception>
 
 namespace stepwise::particles {
@@ -50,6 +51,9 @@ void ThreadTeam::stop_workers() {
 }
 
 void ThreadTeam::dispatch(std::size_t n, const void* task, Trampoline call) {
+  // One loop at a time: a run() from inside a task would overwrite the
+  // loop the workers are reading
+  assert(pending_.load(std::memory_order_acquire) == 0);
   task_ = task;
   call_ = call;
   n_ = n;

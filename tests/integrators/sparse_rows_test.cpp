@@ -8,6 +8,7 @@
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 #include <thread>
 #include <vector>
 
@@ -36,11 +37,20 @@ class UnevenThreads final : public RowLoop {
   }
 };
 
+// The same bits, -0 and +0 told apart
+bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
+
 // n x n, nonsymmetric, about 12 entries a row over six orders of magnitude
-// (so the order of a row's sum shows in its last bits)
+// (so the order of a row's sum shows in its last bits); row 5 is empty and
+// row 6 holds a stored zero, which products keep as Eigen's do
 Matrix scattered(int n) {
   std::vector<Eigen::Triplet<double>> entries;
   for (int i = 0; i < n; ++i) {
+    if (i == 5) continue;
+    if (i == 6) entries.emplace_back(i, 0, 0.0);
     entries.emplace_back(i, i, 4.0 + std::sin(i));
     for (int k = 1; k <= 11; ++k) {
       const int j = static_cast<int>((static_cast<long>(i) * 7919 + k * 104729) % n);
@@ -60,7 +70,8 @@ TEST_CASE("products by rows have the bits of Eigen's, on one thread and split ov
   REQUIRE(A.nonZeros() >= SparseRows::parallel_nonzeros);
   const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(3000, -2.0, 3.0).array().sin();
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(3000, 0.5, 1.5).array().exp();
-  Eigen::VectorXd expected_product = A * x;
+  REQUIRE(A.coeff(6, 0) == 0.0);
+  const Eigen::VectorXd expected_product = A * x;
   Eigen::VectorXd expected_sum = b;
   expected_sum.noalias() += A * x;
   Eigen::VectorXd expected_residual = b;
@@ -78,29 +89,39 @@ TEST_CASE("products by rows have the bits of Eigen's, on one thread and split ov
   }
   REQUIRE(order_shows);
 
+  // A copy made by inserts, not compressed, gives the same rows
+  Matrix uncompressed(A.rows(), A.cols());
+  uncompressed.reserve(Eigen::VectorXi::Constant(A.cols(), 16));
+  for (Eigen::Index j = 0; j < A.outerSize(); ++j)
+    for (Matrix::InnerIterator it(A, j); it; ++it) uncompressed.insert(it.row(), j) = it.value();
+  REQUIRE_FALSE(uncompressed.isCompressed());
+
   const UnevenThreads threads;
-  for (const RowLoop* loop : {&one_thread(), static_cast<const RowLoop*>(&threads)}) {
-    const SparseRows M(A, *loop);
-    Eigen::VectorXd product, sum = b, residual;
-    M.multiply(x, product);
-    M.add_product(x, sum);
-    M.residual(b, x, residual);
-    CHECK(product == expected_product);
-    CHECK(sum == expected_sum);
-    CHECK(residual == expected_residual);
-  }
-  CHECK(threads.loops == 3);
+  for (const Matrix* source : {&A, static_cast<const Matrix*>(&uncompressed)})
+    for (const RowLoop* loop : {&one_thread(), static_cast<const RowLoop*>(&threads)}) {
+      const SparseRows M(*source, *loop);
+      Eigen::VectorXd product, sum = b, residual;
+      M.multiply(x, product);
+      M.add_product(x, sum);
+      M.residual(b, x, residual);
+      CHECK(same_bits(product, expected_product));
+      CHECK(same_bits(sum, expected_sum));
+      CHECK(same_bits(residual, expected_residual));
+      CHECK(product[5] == 0.0);  // the empty row
+      CHECK(std::signbit(product[5]) == std::signbit(expected_product[5]));
+    }
+  CHECK(threads.loops == 6);
   // Below 20000 nonzeros a product stays on the caller
   const SparseRows small(scattered(100), threads);
   Eigen::VectorXd y;
   small.multiply(Eigen::VectorXd::Ones(100), y);
-  CHECK(threads.loops == 3);
+  CHECK(threads.loops == 6);
 }
 
 TEST_CASE("BiCGSTAB with the multigrid on three threads has the bits of one thread",
           "[unit][linear][multigrid][threads]") {
-  // 128^2 unknowns: the fine level's and the first coarse level's products
-  // are above the threshold, the coarsest below
+  // 128^2 unknowns: the fine level's products are above the threshold, on
+  // the threads; the coarser levels' below it
   const Matrix A = laplacian(128);
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 1.0).array().cos();
   const UnevenThreads threads;

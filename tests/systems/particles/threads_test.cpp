@@ -45,7 +45,7 @@ std::vector<double> stirred_state(const ParticleSystem& system) {
 
 }  // namespace
 
-TEST_CASE("a thread team covers [0, n) once in contiguous chunks, chunk 0 on the caller",
+TEST_CASE("a thread team covers 0 to n once in contiguous chunks, chunk 0 on the caller",
           "[unit][particles][threads]") {
   for (const unsigned threads : {1u, 2u, 3u, 5u}) {
     ThreadTeam team(threads);
@@ -132,11 +132,16 @@ TEST_CASE("implicit methods' Krylov solves on a threaded cloth give the bits of 
   struct Case {
     const char* method;
     std::map<std::string, std::string> settings;
+    const char* krylov;  // as the run's summary names its solver
   };
   const std::vector<Case> cases = {
-      {"backward-euler", {{"linear_solver", "iterative"}}},
-      {"linearized-backward-euler", {{"linear_solver", "iterative"}, {"preconditioner", "jacobi"}}},
-      {"linearized-backward-euler", {{"linear_solver", "iterative"}, {"jacobian", "definite"}}}};
+      {"backward-euler", {{"linear_solver", "iterative"}}, "(BiCGSTAB, multigrid"},
+      {"linearized-backward-euler",
+       {{"linear_solver", "iterative"}, {"preconditioner", "jacobi"}},
+       "(BiCGSTAB, Jacobi"},
+      {"linearized-backward-euler",
+       {{"linear_solver", "iterative"}, {"jacobian", "definite"}},
+       "(CG, multigrid"}};
   for (const Case& c : cases) {
     INFO(c.method << " " << c.settings.rbegin()->first << " = " << c.settings.rbegin()->second);
     SolveOptions options;
@@ -153,7 +158,7 @@ TEST_CASE("implicit methods' Krylov solves on a threaded cloth give the bits of 
     REQUIRE(r2.status == SolveStatus::ok);
     // The Krylov solver ran, with the same iterations
     INFO(r1.statistics.jacobian_source);
-    CHECK_THAT(r1.statistics.jacobian_source, Catch::Matchers::Contains("CG"));
+    CHECK_THAT(r1.statistics.jacobian_source, Catch::Matchers::Contains(c.krylov));
     CHECK(r1.statistics.jacobian_source == r2.statistics.jacobian_source);
     CHECK(r1.statistics.newton_iterations == r2.statistics.newton_iterations);
     CHECK_THAT(r1.statistics.jacobian_source, !Catch::Matchers::Contains("LU"));
