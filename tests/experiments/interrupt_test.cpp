@@ -208,6 +208,10 @@ TEST_CASE(
   CHECK_THAT(read_text(folder / "errors"), Contains("terminated (SIGTERM)"));
   // The handler passed the signal on and reaped the renderer: it is gone
   CHECK_FALSE(fs::exists("/proc/" + std::to_string(renderer)));
+  // Should a temporary stay, stderr tells whether the renderer removed its
+  // files ("ended by SIGTERM; unfinished files removed") or was killed
+  // after its 2 s (one CI-like run left .convergence-global-kepler.svg.tmp-*)
+  INFO("stderr: " << read_text(folder / "errors"));
   for (const auto& entry : fs::recursive_directory_iterator(out)) {
     INFO(entry.path());
     CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);
