@@ -68,7 +68,7 @@ void EmbeddedPairMethod::drive_fixed(const OdeSystem& system, double t0, double 
     ++n;
     grid.passed();
     t = t_next;
-    if (guard.diverged(y)) {
+    if (guard.diverged(system, y)) {
       result.status = SolveStatus::diverged;
       result.message = divergence_message(t, n, guard.bound());
       break;
@@ -140,7 +140,7 @@ SolveResult EmbeddedPairMethod::integrate(const OdeSystem& system, double t0, do
       std::swap(f_n_, f_next_);
       ++stats.steps;
       stats.last_step = h_n;
-      if (guard.diverged(y)) {
+      if (guard.diverged(system, y)) {
         result.status = SolveStatus::diverged;
         result.message = divergence_message(t, stats.steps, guard.bound());
         break;

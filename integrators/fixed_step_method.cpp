@@ -54,7 +54,7 @@ SolveResult FixedStepMethod::integrate(const OdeSystem& system, double t0, doubl
     grid.passed();
     t = t_next;
 
-    if (guard.diverged(y)) {
+    if (guard.diverged(system, y)) {
       result.status = SolveStatus::diverged;
       result.message = divergence_message(t, before + n, guard.bound());
       break;  // the observer has seen every finite state; this one is not shown

@@ -1,6 +1,7 @@
 #include "solve_support.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -34,6 +35,14 @@ bool DivergenceGuard::diverged(std::span<const double> y) const {
     if (!(std::abs(v) < std::numeric_limits<double>::infinity() && std::abs(v) <= bound_))
       return true;
   return false;
+}
+
+bool DivergenceGuard::diverged(const OdeSystem& system, std::span<const double> y) const {
+  std::atomic<bool> any{false};
+  system.for_each_part([&](std::size_t begin, std::size_t end) {
+    if (diverged(y.subspan(begin, end - begin))) any.store(true, std::memory_order_relaxed);
+  });
+  return any.load(std::memory_order_relaxed);
 }
 
 SolveMeter::SolveMeter(const OdeSystem& system)

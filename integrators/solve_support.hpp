@@ -22,6 +22,10 @@ class DivergenceGuard {
  public:
   DivergenceGuard(std::span<const double> y0, const SolveOptions& options);
   bool diverged(std::span<const double> y) const;
+  // The same test on the system's threads (OdeSystem::for_each_part), each
+  // piece where the derivative wrote it: whether any entry fails does not
+  // depend on the split
+  bool diverged(const OdeSystem& system, std::span<const double> y) const;
   double bound() const { return bound_; }
 
  private:

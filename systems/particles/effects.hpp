@@ -5,6 +5,7 @@
 // absent effect costs nothing.  Indices here are free-particle indices (columns
 // of the state views); a pinned partner enters as a fixed anchor position.
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -76,6 +77,21 @@ class JacobianBlocks {
   std::size_t free_count_ = 0;
 };
 
+// The system's threads and its blocks of free particles for them, block i
+// holding the particles [start[i], start[i + 1]): blocks_per_thread per
+// thread, so a thread done early takes a whole block of a slower one (see
+// ThreadTeam).  Each boundary between blocks costs the springs across it
+// twice (SpringEffect::index_blocks): of 2, 3, 4 and 8 blocks per thread, 2
+// and 3 ran rk4 on the 64 x 64 and 128 x 128 stiff cloths fastest on 2
+// threads (within 3% of each other; stiff_scale_benchmark), 8 slowest.
+// With one thread, team is null and there are no blocks.
+struct ThreadBlocks {
+  static constexpr unsigned blocks_per_thread = 2;
+  ThreadTeam* team = nullptr;
+  std::vector<std::uint32_t> start;
+  std::size_t count() const { return start.empty() ? 0 : start.size() - 1; }
+};
+
 template <int D>
 class Effect {
  public:
@@ -89,6 +105,13 @@ class Effect {
     f.setZero();
     add_forces(x, v, f);
   }
+  // Whether block_forces gives this effect's forces block by block; when
+  // every effect does, the system sums them in one loop over the blocks
+  virtual bool sums_by_block() const { return false; }
+  // f = (set) or f += this effect's forces on the particles of block i
+  // (ThreadBlocks), each particle's terms in the order of add_forces
+  virtual void block_forces(std::size_t /*i*/, bool /*set*/, ConstPointsView<D>, ConstPointsView<D>,
+                            PointsView<D>) const {}
   virtual void add_jacobian(ConstPointsView<D> x, ConstPointsView<D> v,
                             JacobianBlocks<D>& J) const = 0;
   virtual void add_energy(ConstPointsView<D> x, Energy& energy) const = 0;
@@ -98,15 +121,25 @@ class Effect {
 template <int D>
 class GravityEffect final : public Effect<D> {
  public:
-  // team: the system's threads, or null for one
-  GravityEffect(std::vector<double> m, const Vec<D>& g, ThreadTeam* team)
-      : m_(std::move(m)), g_(g), team_(team) {}
+  // threads: the system's (it outlives the effect)
+  GravityEffect(std::vector<double> m, const Vec<D>& g, const ThreadBlocks& threads)
+      : m_(std::move(m)), g_(g), threads_(threads) {}
   std::vector<std::string> names() const override { return {"gravity"}; }
   void add_forces(ConstPointsView<D>, ConstPointsView<D>, PointsView<D> f) const override {
     over_particles([&](std::size_t a) { f.col(a) += gravity_force<D>(m_[a], g_); });
   }
   void set_forces(ConstPointsView<D>, ConstPointsView<D>, PointsView<D> f) const override {
     over_particles([&](std::size_t a) { f.col(a) = gravity_force<D>(m_[a], g_); });
+  }
+  bool sums_by_block() const override { return threads_.count() > 0; }
+  void block_forces(std::size_t i, bool set, ConstPointsView<D>, ConstPointsView<D>,
+                    PointsView<D> f) const override {
+    for (std::size_t a = threads_.start[i]; a < threads_.start[i + 1]; ++a) {
+      if (set)
+        f.col(a) = gravity_force<D>(m_[a], g_);
+      else
+        f.col(a) += gravity_force<D>(m_[a], g_);
+    }
   }
   void add_jacobian(ConstPointsView<D>, ConstPointsView<D>, JacobianBlocks<D>&) const override {
   }  // constant force
@@ -121,15 +154,15 @@ class GravityEffect final : public Effect<D> {
     const auto range = [&](std::size_t begin, std::size_t end) {
       for (std::size_t a = begin; a < end; ++a) body(a);
     };
-    if (team_)
-      team_->run(m_.size(), range);
+    if (threads_.team)
+      threads_.team->run(m_.size(), range);
     else
       range(0, m_.size());
   }
 
   std::vector<double> m_;  // kg, per free particle
   Vec<D> g_;               // m/s^2
-  ThreadTeam* team_;
+  const ThreadBlocks& threads_;
 };
 
 // Springs, and with Damped their dampers, packed: springs between two free
@@ -147,11 +180,38 @@ class SpringEffect final : public Effect<D> {
     double k, l_ab, c;
   };
 
-  // team: the system's threads (free_count particles), or null for one
+  // threads: the system's, over free_count particles (it outlives the effect)
   SpringEffect(std::vector<PairSpring> pairs, std::vector<AnchoredSpring> anchored,
-               std::size_t free_count, ThreadTeam* team)
-      : pairs_(std::move(pairs)), anchored_(std::move(anchored)), team_(team) {
-    if (team_) index_incidence(free_count);
+               std::size_t free_count, const ThreadBlocks& threads)
+      : pairs_(std::move(pairs)),
+        anchored_(std::move(anchored)),
+        threads_(threads),
+        team_(threads.team) {
+    if (team_ && !index_blocks()) index_incidence(free_count);
+  }
+
+  // With a team: true where the forces are summed by blocks of particles in
+  // one pass (index_blocks), false where in two (index_incidence)
+  bool sums_by_block() const override { return !block_entry_start_.empty(); }
+  void block_forces(std::size_t i, bool set, ConstPointsView<D> x_view, ConstPointsView<D> v_view,
+                    PointsView<D> f_view) const override {
+    const ConstPointsView<D> x = x_view, v = v_view;  // (see add_forces)
+    PointsView<D> f = f_view;
+    if (set) {
+      const std::uint32_t begin = threads_.start[i], end = threads_.start[i + 1];
+      f.middleCols(begin, end - begin).setZero();
+    }
+    for (std::size_t k = block_entry_start_[i]; k < block_entry_start_[i + 1]; ++k) {
+      const std::uint32_t e = block_entries_[k];
+      const PairSpring& s = pairs_[e >> 2];
+      const Vec<D> f_a = pair_force(s, x, v);
+      if (e & 1u) f.col(s.a) += f_a;
+      if (e & 2u) f.col(s.b) -= f_a;
+    }
+    for (std::size_t k = block_anchored_start_[i]; k < block_anchored_start_[i + 1]; ++k) {
+      const AnchoredSpring& s = anchored_[block_anchored_[k]];
+      f.col(s.a) += anchored_force(s, x, v);
+    }
   }
 
   std::vector<std::string> names() const override {
@@ -166,7 +226,12 @@ class SpringEffect final : public Effect<D> {
     const ConstPointsView<D> x = x_view, v = v_view;
     PointsView<D> f = f_view;
     if (team_) {
-      add_forces_by_particle(x, v, f);
+      if (sums_by_block())
+        team_->run(threads_.count(), [&](std::size_t first, std::size_t last) {
+          for (std::size_t i = first; i < last; ++i) block_forces(i, false, x, v, f);
+        });
+      else
+        add_forces_by_particle(x, v, f);
       return;
     }
     for (const PairSpring& s : pairs_) {
@@ -228,11 +293,57 @@ class SpringEffect final : public Effect<D> {
       return spring_force<D>(sep, s.k, s.l_ab);
   }
 
-  // For each particle, its pair springs in index order (2 s, or 2 s + 1 where
-  // it is b, which takes -f_a), then its anchored springs in index order: the
-  // order in which the one-thread loop above adds to it.  And the springs
-  // each particle owns (it is their a), whose f_a the thread of that
-  // particle computes: its sums then read mostly forces of its own.
+  // For the team's blocks (ThreadBlocks): block i lists every pair spring
+  // touching its particles in index order, with the ends that are its own
+  // (bit 0: a, bit 1: b), then its particles' anchored springs in index
+  // order.  Walking that list adds to each particle what the one-thread loop
+  // adds, in its order, in one pass; a spring between two blocks is computed
+  // in both.  Where those are more than a quarter of the springs (particles
+  // numbered far from their neighbours), the blocks are not used.
+  bool index_blocks() {
+    const std::vector<std::uint32_t>& start = threads_.start;
+    const std::size_t blocks = threads_.count();
+    if (blocks == 0 || pairs_.size() >= (std::size_t{1} << 30)) return false;
+    const auto block_of = [&](std::uint32_t p) {
+      return static_cast<std::size_t>(std::upper_bound(start.begin(), start.end(), p) -
+                                      start.begin() - 1);
+    };
+    std::vector<std::uint32_t> entry_start(blocks + 1, 0), anchored_start(blocks + 1, 0);
+    for (const PairSpring& s : pairs_) {
+      const std::size_t a = block_of(s.a), b = block_of(s.b);
+      ++entry_start[a + 1];
+      if (b != a) ++entry_start[b + 1];
+    }
+    for (const AnchoredSpring& s : anchored_) ++anchored_start[block_of(s.a) + 1];
+    for (std::size_t i = 0; i < blocks; ++i) {
+      entry_start[i + 1] += entry_start[i];
+      anchored_start[i + 1] += anchored_start[i];
+    }
+    const std::size_t crossing = entry_start.back() - pairs_.size();
+    if (4 * crossing > pairs_.size()) return false;
+    block_entries_.resize(entry_start.back());
+    block_anchored_.resize(anchored_start.back());
+    std::vector<std::uint32_t> next(entry_start.begin(), entry_start.end() - 1);
+    for (std::uint32_t k = 0; k < pairs_.size(); ++k) {
+      const std::size_t a = block_of(pairs_[k].a), b = block_of(pairs_[k].b);
+      block_entries_[next[a]++] = k << 2 | (b == a ? 3u : 1u);
+      if (b != a) block_entries_[next[b]++] = k << 2 | 2u;
+    }
+    next.assign(anchored_start.begin(), anchored_start.end() - 1);
+    for (std::uint32_t k = 0; k < anchored_.size(); ++k)
+      block_anchored_[next[block_of(anchored_[k].a)]++] = k;
+    block_entry_start_ = std::move(entry_start);
+    block_anchored_start_ = std::move(anchored_start);
+    return true;
+  }
+
+  // For each particle, its pair springs in index order (where it is b, it
+  // takes -f_a), then its anchored springs in index order: the order in
+  // which the one-thread loop above adds to it.  And the pair springs again,
+  // sorted by their a (the springs each particle owns), whose f_a the thread
+  // running that particle's block computes: a block's springs are then
+  // consecutive in memory, and the sums read mostly forces the same thread
+  // computed.
   void index_incidence(std::size_t free_count) {
     const auto count_into = [&](std::vector<std::uint32_t>& start, auto&& particles_of) {
       start.assign(free_count + 1, 0);
@@ -245,43 +356,50 @@ class SpringEffect final : public Effect<D> {
       std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
       particles_of([&](std::uint32_t p, std::uint32_t entry) { of[next[p]++] = entry; });
     };
-    const auto pair_ends = [&](auto&& add) {
-      for (std::uint32_t s = 0; s < pairs_.size(); ++s)
-        add(pairs_[s].a, 2 * s), add(pairs_[s].b, 2 * s + 1);
-    };
     const auto owners = [&](auto&& add) {
       for (std::uint32_t s = 0; s < pairs_.size(); ++s) add(pairs_[s].a, s);
+    };
+    std::vector<std::uint32_t> owned;  // spring indices by owner
+    count_into(owned_start_, owners);
+    fill(owned_start_, owned, owners);
+    owned_pairs_.resize(owned.size());
+    std::vector<std::uint32_t> place(pairs_.size());  // spring s is owned_pairs_[place[s]]
+    for (std::uint32_t k = 0; k < owned.size(); ++k) {
+      owned_pairs_[k] = pairs_[owned[k]];
+      place[owned[k]] = k;
+    }
+    const auto pair_ends = [&](auto&& add) {
+      for (std::uint32_t s = 0; s < pairs_.size(); ++s)
+        add(pairs_[s].a, 2 * place[s]), add(pairs_[s].b, 2 * place[s] + 1);
     };
     const auto anchors = [&](auto&& add) {
       for (std::uint32_t s = 0; s < anchored_.size(); ++s) add(anchored_[s].a, s);
     };
     count_into(pair_start_, pair_ends);
     fill(pair_start_, pair_of_, pair_ends);
-    count_into(owned_start_, owners);
-    fill(owned_start_, owned_, owners);
     count_into(anchored_start_, anchors);
     fill(anchored_start_, anchored_of_, anchors);
     pair_forces_.resize(D, static_cast<Eigen::Index>(pairs_.size()));
   }
 
-  // The same sums on the team: each pair spring's f_a once, by its a's
-  // thread, then each particle's sum in its one-thread order
+  // The same sums on the team: each pair spring's f_a once, in the block of
+  // its a, then each particle's sum in its one-thread order.  f_p - f_a is
+  // written f_p + (-1) f_a, the same number (negation is exact), so the sum
+  // has no branch on the sign.
   void add_forces_by_particle(const ConstPointsView<D>& x, const ConstPointsView<D>& v,
                               PointsView<D>& f) const {
     const std::size_t particles = pair_start_.size() - 1;
     team_->run(particles, [&](std::size_t begin, std::size_t end) {
       for (std::size_t k = owned_start_[begin]; k < owned_start_[end]; ++k)
-        pair_forces_.col(owned_[k]) = pair_force(pairs_[owned_[k]], x, v);
+        pair_forces_.col(k) = pair_force(owned_pairs_[k], x, v);
     });
     team_->run(particles, [&](std::size_t begin, std::size_t end) {
       for (std::size_t p = begin; p < end; ++p) {
         Vec<D> f_p = f.col(p);
         for (std::size_t k = pair_start_[p]; k < pair_start_[p + 1]; ++k) {
           const std::uint32_t e = pair_of_[k];
-          if (e & 1u)
-            f_p -= pair_forces_.col(e >> 1);
-          else
-            f_p += pair_forces_.col(e >> 1);
+          const double sign = 1.0 - 2.0 * static_cast<double>(e & 1u);  // b takes -f_a
+          f_p += sign * pair_forces_.col(e >> 1);
         }
         for (std::size_t k = anchored_start_[p]; k < anchored_start_[p + 1]; ++k)
           f_p += anchored_force(anchored_[anchored_of_[k]], x, v);
@@ -292,10 +410,15 @@ class SpringEffect final : public Effect<D> {
 
   std::vector<PairSpring> pairs_;
   std::vector<AnchoredSpring> anchored_;
-  ThreadTeam* team_;
-  // With a team: the incidence above and the pair forces f_a, D x pairs
-  std::vector<std::uint32_t> pair_start_, pair_of_, owned_start_, owned_, anchored_start_,
-      anchored_of_;
+  const ThreadBlocks& threads_;
+  ThreadTeam* team_;  // threads_.team
+  // With a team, by blocks: the lists above
+  std::vector<std::uint32_t> block_entry_start_, block_entries_, block_anchored_start_,
+      block_anchored_;
+  // With a team, in two passes: the incidence above, the pair springs by owner and their
+  // forces f_a in that order, D x pairs
+  std::vector<std::uint32_t> pair_start_, pair_of_, owned_start_, anchored_start_, anchored_of_;
+  std::vector<PairSpring> owned_pairs_;
   mutable Eigen::Matrix<double, D, Eigen::Dynamic> pair_forces_;
 };
 

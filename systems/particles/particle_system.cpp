@@ -36,16 +36,25 @@ class ParticleSystemD final : public ParticleSystem {
     for (std::size_t i = 0; i < N; ++i) p_all_.col(i) = head<D>(scene.particles[i].position);
 
     const unsigned threads = options.threads > 0 ? options.threads : hardware_threads();
-    if (threads > 1 && m_.size() >= ParticleSystemOptions::parallel_minimum)
+    if (threads > 1 && m_.size() >= ParticleSystemOptions::parallel_minimum) {
       team_ = std::make_unique<ThreadTeam>(threads);
+      threads_.team = team_.get();
+      const unsigned blocks = team_->size() * ThreadBlocks::blocks_per_thread;
+      for (unsigned i = 0; i <= blocks; ++i)
+        threads_.start.push_back(
+            static_cast<std::uint32_t>(ThreadTeam::share_begin(m_.size(), blocks, i)));
+    }
     // Only the effects the scene calls for
     if (scene.gravity) {
       g_ = head<D>(*scene.gravity);
-      effects_.push_back(std::make_unique<GravityEffect<D>>(m_, g_, team_.get()));
+      effects_.push_back(std::make_unique<GravityEffect<D>>(m_, g_, threads_));
     }
     add_springs<false>(scene);
     add_springs<true>(scene);
     if (scene.collision_stiffness) add_collisions(scene, options);
+    sums_by_block_ = team_ && !effects_.empty() &&
+                     std::all_of(effects_.begin(), effects_.end(),
+                                 [](const auto& effect) { return effect->sums_by_block(); });
     for (const auto& effect : effects_)
       for (const std::string& n : effect->names())
         if (std::find(effect_names_.begin(), effect_names_.end(), n) == effect_names_.end())
@@ -73,8 +82,9 @@ class ParticleSystemD final : public ParticleSystem {
   std::string name() const override { return name_; }
   unsigned threads() const override { return team_ ? team_->size() : 1; }
 
-  // Each thread's piece: the positions and the velocities of the particles
-  // whose forces it sums (the chunks of evaluate_derivative's last loop)
+  // Each block of particles, their positions and their velocities: the
+  // blocks of evaluate_derivative's last loop, so mostly on the thread that
+  // summed their forces
   void run_parts(const void* body, PartTask task) const override {
     if (!team_) {
       task(body, 0, dimension());
@@ -145,22 +155,34 @@ class ParticleSystemD final : public ParticleSystem {
   }
 
  protected:
-  // p_a' = v_a;  v_a' = f_a / m_a with f summed over the effects
+  // p_a' = v_a;  v_a' = f_a / m_a with f summed over the effects.  Where
+  // every effect sums by blocks (gravity, springs), one loop over the blocks
+  // sums them and finishes each block, in each particle's one-thread order.
   void evaluate_derivative(double, std::span<const double> y,
                            std::span<double> dydt) const override {
     const ConstPointsView<D> x = positions<D>(y), v = velocities<D>(y);
     PointsView<D> dx = positions<D>(dydt), f = velocities<D>(dydt);
-    if (effects_.empty())
-      f.setZero();
-    else
-      effects_.front()->set_forces(x, v, f);
-    for (std::size_t e = 1; e < effects_.size(); ++e) effects_[e]->add_forces(x, v, f);
     const auto finish = [&](std::size_t begin, std::size_t end) {
       for (std::size_t a = begin; a < end; ++a) {
         dx.col(a) = v.col(a);
         f.col(a) *= inverse_m_[a];
       }
     };
+    if (sums_by_block_) {
+      team_->run(threads_.count(), [&](std::size_t first, std::size_t last) {
+        for (std::size_t i = first; i < last; ++i) {
+          for (std::size_t e = 0; e < effects_.size(); ++e)
+            effects_[e]->block_forces(i, e == 0, x, v, f);
+          finish(threads_.start[i], threads_.start[i + 1]);
+        }
+      });
+      return;
+    }
+    if (effects_.empty())
+      f.setZero();
+    else
+      effects_.front()->set_forces(x, v, f);
+    for (std::size_t e = 1; e < effects_.size(); ++e) effects_[e]->add_forces(x, v, f);
     if (team_)
       team_->run(inverse_m_.size(), finish);
     else
@@ -289,7 +311,7 @@ class ParticleSystemD final : public ParticleSystem {
     }
     if (!pairs.empty() || !anchored.empty())
       effects_.push_back(
-          std::make_unique<Effect>(std::move(pairs), std::move(anchored), m_.size(), team_.get()));
+          std::make_unique<Effect>(std::move(pairs), std::move(anchored), m_.size(), threads_));
   }
 
   void add_collisions(const Scene& scene, const ParticleSystemOptions& options) {
@@ -329,7 +351,9 @@ class ParticleSystemD final : public ParticleSystem {
   Eigen::Matrix<double, D, Eigen::Dynamic> p_all_;  // initial positions of all particles
   std::vector<double> y0_;
   std::unique_ptr<ThreadTeam> team_;  // null: one thread (it outlives the effects using it)
+  ThreadBlocks threads_;              // team_ and its blocks, which the effects use
   std::vector<std::unique_ptr<Effect<D>>> effects_;
+  bool sums_by_block_ = false;  // every effect sums by blocks (evaluate_derivative)
   std::vector<std::string> effect_names_;
   mutable JacobianBlocks<D> blocks_;
   // The pattern of the last assembly: the blocks' places, J's rows and

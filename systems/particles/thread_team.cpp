@@ -1,5 +1,6 @@
 #include "thread_team.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <exception>
 
@@ -9,6 +10,11 @@ namespace {
 // Pauses before a worker sleeps, or the caller waits on the workers: some
 // tens of microseconds, about the integrator's work between two evaluations
 constexpr int spin_limit = 2000;
+
+// Blocks per share: enough that a thread 40% slower hands most of its
+// excess to the other (the last block's imbalance is 1/16 of a share), few
+// enough that claiming them (an uncontended atomic add each) costs nothing
+constexpr std::size_t blocks_per_share = 16;
 
 inline void pause() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -27,7 +33,7 @@ unsigned hardware_threads() {
 #endif
 }
 
-ThreadTeam::ThreadTeam(unsigned threads) {
+ThreadTeam::ThreadTeam(unsigned threads) : shares_(std::make_unique<Share[]>(threads)) {
 #ifndef __EMSCRIPTEN__
   try {
     for (unsigned i = 1; i < threads; ++i) workers_.emplace_back([this, i] { work(i); });
@@ -56,18 +62,18 @@ void ThreadTeam::dispatch(std::size_t n, const void* task, Trampoline call) {
   assert(pending_.load(std::memory_order_acquire) == 0);
   task_ = task;
   call_ = call;
-  n_ = n;
-  pending_.store(static_cast<unsigned>(workers_.size()), std::memory_order_relaxed);
-  generation_.fetch_add(1, std::memory_order_release);  // publishes task_, call_, n_
-  generation_.notify_all();
-  // The caller's chunk; should it throw, the workers still finish theirs
-  // (they use *task, on the caller's stack) before the exception leaves
-  std::exception_ptr thrown;
-  try {
-    call(task, 0, chunk_begin(n, size(), 1));
-  } catch (...) {
-    thrown = std::current_exception();
+  const unsigned threads = size();
+  block_ = std::max<std::size_t>(1, n / (std::size_t{threads} * blocks_per_share));
+  for (unsigned i = 0; i < threads; ++i) {
+    shares_[i].next.store(share_begin(n, threads, i), std::memory_order_relaxed);
+    shares_[i].end = share_begin(n, threads, i + 1);
   }
+  pending_.store(static_cast<unsigned>(workers_.size()), std::memory_order_relaxed);
+  generation_.fetch_add(1, std::memory_order_release);  // publishes the loop above
+  generation_.notify_all();
+  // Should a block of the caller throw, the other blocks still run (they use
+  // *task, on the caller's stack) before the exception leaves
+  const std::exception_ptr thrown = run_blocks(0);
   for (int spin = 0; pending_.load(std::memory_order_acquire) != 0; ++spin) {
     if (spin < spin_limit) {
       pause();
@@ -77,6 +83,30 @@ void ThreadTeam::dispatch(std::size_t n, const void* task, Trampoline call) {
     }
   }
   if (thrown) std::rethrow_exception(thrown);
+}
+
+std::exception_ptr ThreadTeam::run_blocks(unsigned index) {
+  std::exception_ptr thrown;
+  const unsigned threads = size();
+  // Its own share first, then the others' in turn
+  for (unsigned k = 0; k < threads; ++k) {
+    Share& share = shares_[(index + k) % threads];
+    for (;;) {
+      const std::size_t begin = share.next.fetch_add(block_, std::memory_order_relaxed);
+      if (begin >= share.end) break;
+      const std::size_t end = std::min(begin + block_, share.end);
+      if (index != 0) {  // a worker: an exception ends the program
+        call_(task_, begin, end);
+        continue;
+      }
+      try {
+        call_(task_, begin, end);
+      } catch (...) {
+        if (!thrown) thrown = std::current_exception();
+      }
+    }
+  }
+  return thrown;
 }
 
 void ThreadTeam::work(unsigned index) {
@@ -90,7 +120,7 @@ void ThreadTeam::work(unsigned index) {
     }
     seen = generation_.load(std::memory_order_acquire);
     if (stop_.load(std::memory_order_relaxed)) return;
-    call_(task_, chunk_begin(n_, size(), index), chunk_begin(n_, size(), index + 1));
+    run_blocks(index);
     if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
   }
 }

@@ -2,13 +2,19 @@
 // spring's force is computed once and each particle adds its springs' forces
 // in the one-thread order, and the methods' element-wise stage sums do not
 // depend on how the state is split (OdeSystem::for_each_part).
+#include <atomic>
 #include <catch2/catch.hpp>
+#include <chrono>
+#include <cstring>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 
 #include "integrators/registry.hpp"
 #include "integrators/usage_error.hpp"
+#include "systems/particles/effects.hpp"
 #include "systems/particles/particle_system.hpp"
 #include "systems/particles/scene_reader.hpp"
 #include "systems/particles/thread_team.hpp"
@@ -43,41 +49,74 @@ std::vector<double> stirred_state(const ParticleSystem& system) {
   return y;
 }
 
+// Equal to the bit (== takes -0 for +0)
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
 }  // namespace
 
-TEST_CASE("a thread team covers 0 to n once in contiguous chunks, chunk 0 on the caller",
-          "[unit][particles][threads]") {
+TEST_CASE("a thread team covers 0 to n once in contiguous blocks", "[unit][particles][threads]") {
   for (const unsigned threads : {1u, 2u, 3u, 5u}) {
     ThreadTeam team(threads);
     CHECK(team.size() == threads);
     for (const std::size_t n :
          {std::size_t{0}, std::size_t{1}, std::size_t{4}, std::size_t{1001}}) {
       std::vector<int> hits(n, 0);
-      const auto caller = std::this_thread::get_id();
-      std::atomic<int> on_caller{0};
+      std::atomic<bool> empty_block{false};
       for (int repeat = 0; repeat < 50; ++repeat)
         team.run(n, [&](std::size_t begin, std::size_t end) {
-          if (std::this_thread::get_id() == caller) on_caller += 1;
+          if (begin >= end && n > 0) empty_block = true;
           for (std::size_t i = begin; i < end; ++i) ++hits[i];
         });
       for (const int h : hits) CHECK(h == 50);
-      CHECK(on_caller.load() == 50);  // exactly one chunk per run on the caller
+      CHECK_FALSE(empty_block.load());
     }
   }
 }
 
+TEST_CASE("a thread whose share is done takes the blocks left in a slower thread's share",
+          "[unit][particles][threads]") {
+  // The caller stalls 20 ms on its first block (a core that runs slow); its
+  // share is [0, 800), 16 blocks of 50.  The worker finishes [800, 1600) and
+  // then runs the caller's blocks that are left, so it runs more than half
+  ThreadTeam team(2);
+  const auto caller = std::this_thread::get_id();
+  std::vector<int> hits(1600, 0);
+  std::atomic<std::size_t> on_worker{0};
+  std::atomic<bool> stalled{false};
+  team.run(hits.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) ++hits[i];
+    if (std::this_thread::get_id() != caller)
+      on_worker += end - begin;
+    else if (!stalled.exchange(true))
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  });
+  for (const int h : hits) CHECK(h == 1);
+  CHECK(on_worker.load() > 800);
+}
+
 TEST_CASE(
-    "an exception in the caller's chunk leaves run() after the workers' chunks, and the "
+    "an exception in a block of the caller leaves run() after every block ran, and the "
     "team runs on",
     "[unit][particles][threads]") {
   ThreadTeam team(3);
+  const auto caller = std::this_thread::get_id();
   std::vector<int> hits(300, 0);
-  const auto count_then_throw_on_chunk_0 = [&](std::size_t begin, std::size_t end) {
+  std::atomic<int> caller_blocks{0};
+  // The workers' blocks are slow, so the caller runs blocks of its own; the
+  // first of them throws (a worker's task must not throw)
+  const auto count_then_throw_on_caller = [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) ++hits[i];
-    if (begin == 0) throw std::runtime_error("chunk 0");
+    if (std::this_thread::get_id() != caller) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      return;
+    }
+    if (caller_blocks++ == 0) throw std::runtime_error("caller's block");
   };
-  CHECK_THROWS_AS(team.run(hits.size(), count_then_throw_on_chunk_0), std::runtime_error);
-  for (const int h : hits) CHECK(h == 1);  // every chunk ran, none is running
+  CHECK_THROWS_AS(team.run(hits.size(), count_then_throw_on_caller), std::runtime_error);
+  CHECK(caller_blocks.load() >= 1);
+  for (const int h : hits) CHECK(h == 1);  // every block ran, none is running
   team.run(hits.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) ++hits[i];
   });
@@ -97,9 +136,113 @@ TEST_CASE("the derivative on 2, 3 and 4 threads has the bits of 1 thread",
     REQUIRE(many->threads() == threads);
     std::vector<double> dydt(y.size(), -1.0);
     many->derivative(0.0, y, dydt);
-    CHECK(dydt == expected);  // exact: the same sums in the same order
+    CHECK(same_bits(dydt, expected));  // the same sums in the same order
     // Energies and momenta are per state, not per thread
     CHECK(many->energy(y).total() == one->energy(y).total());
+  }
+}
+
+TEST_CASE(
+    "the derivative with collisions and with springs without dampers on 2 and 3 threads has "
+    "the bits of 1 thread",
+    "[unit][particles][threads]") {
+  // A damped 48 x 48 cloth of colliding particles over a floor, and an
+  // undamped 12 x 12 one: the springs sum by blocks, the collisions do not,
+  // so the system sums effect by effect (not in one loop over the blocks)
+  const Scene scene = read_scene_text(
+      "dimension = 3\n[gravity]\nacceleration = [0.0, -9.81, 0.0]\n"
+      "[collisions]\nstiffness = 1e4\n[[walls]]\npoint = [0.0, -0.01, 0.0]\n"
+      "normal = [0.0, 1.0, 0.0]\n"
+      "[[cloths]]\nrows = 48\ncolumns = 48\ncorner = [0.0, 0.0, 0.0]\n"
+      "edge_u = [1.0, 0.0, 0.0]\nedge_v = [0.0, 0.0, 1.0]\nmass = 0.01\nradius = 0.012\n"
+      "stiffness = 5e4\nshear_stiffness = 2e4\ndamping = 0.5\npinned = [[0, 0]]\n"
+      "[[cloths]]\nrows = 12\ncolumns = 12\ncorner = [0.0, 0.5, 0.0]\n"
+      "edge_u = [0.3, 0.0, 0.0]\nedge_v = [0.0, 0.0, 0.3]\nmass = 0.01\n"
+      "stiffness = 1e3\ndamping = 0.0\n",
+      "collisions.toml");
+  const auto one = make_particle_system(scene, {.threads = 1});
+  const std::vector<double> y = stirred_state(*one);
+  std::vector<double> expected(y.size());
+  one->derivative(0.0, y, expected);
+  CHECK(one->effects() == std::vector<std::string>{"gravity", "springs", "dampers", "collisions"});
+  for (const unsigned threads : {2u, 3u}) {
+    const auto many = make_particle_system(scene, {.threads = threads});
+    REQUIRE(many->threads() == threads);
+    std::vector<double> dydt(y.size(), -1.0);
+    many->derivative(0.0, y, dydt);
+    CHECK(same_bits(dydt, expected));
+  }
+}
+
+namespace {
+
+// Springs (a, b(a)) on n particles in a row, and the team's view of them
+struct SpringRow {
+  using Effect = SpringEffect<3, true>;
+  std::size_t n;
+  std::vector<Effect::PairSpring> pairs;
+  std::vector<Effect::AnchoredSpring> anchored;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> x, v;
+  SpringRow(std::size_t count, const std::function<std::uint32_t(std::uint32_t)>& partner)
+      : n(count), x(3, static_cast<Eigen::Index>(count)), v(3, static_cast<Eigen::Index>(count)) {
+    for (std::uint32_t a = 0; a < n; ++a) {
+      x.col(a) = Eigen::Vector3d(std::sin(0.3 * a), std::cos(0.7 * a), 0.01 * a);
+      v.col(a) = Eigen::Vector3d(std::cos(0.2 * a), 0.1, std::sin(0.9 * a));
+      const std::uint32_t b = partner(a);
+      if (b != a) pairs.push_back({a, b, 100.0 + a, 0.5, 0.3});
+      if (a % 97 == 0) anchored.push_back({Eigen::Vector3d(0.0, 1.0, 0.0), a, 50.0, 0.2, 0.1});
+    }
+  }
+  std::vector<double> forces(const Effect& effect) const {
+    std::vector<double> f(3 * n);
+    effect.set_forces(ConstPointsView<3>(x.data(), 3, x.cols()),
+                      ConstPointsView<3>(v.data(), 3, v.cols()),
+                      PointsView<3>(f.data(), 3, x.cols()));
+    return f;
+  }
+};
+
+ThreadBlocks blocks_of(ThreadTeam& team, std::size_t n) {
+  ThreadBlocks blocks{&team, {}};
+  const unsigned count = team.size() * ThreadBlocks::blocks_per_thread;
+  for (unsigned i = 0; i <= count; ++i)
+    blocks.start.push_back(static_cast<std::uint32_t>(ThreadTeam::share_begin(n, count, i)));
+  return blocks;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "springs sum by blocks of particles where few cross between blocks, else in two passes, "
+    "to the bits of one thread either way",
+    "[unit][particles][threads]") {
+  ThreadTeam team(2);
+  const ThreadBlocks none;
+  const std::size_t n = 3000;
+  // Neighbours (a, a + 1) and (a, a + 40): a few springs cross each of the
+  // three boundaries.  Far partners (a, 1031 a mod n): most cross.
+  for (const bool near : {true, false}) {
+    INFO((near ? "near partners" : "far partners"));
+    const SpringRow row(n, [&](std::uint32_t a) {
+      if (near)
+        return a % 2 == 0 ? std::min<std::uint32_t>(a + 1, n - 1)
+                          : std::min<std::uint32_t>(a + 40, n - 1);
+      return static_cast<std::uint32_t>((1031u * a + 7u) % n);
+    });
+    const ThreadBlocks blocks = blocks_of(team, n);
+    const SpringRow::Effect one(row.pairs, row.anchored, n, none),
+        many(row.pairs, row.anchored, n, blocks);
+    CHECK(many.sums_by_block() == near);
+    const std::vector<double> expected = row.forces(one);
+    CHECK(same_bits(row.forces(many), expected));
+    if (!near) continue;
+    // Block by block, each block's particles get their one-thread sums
+    std::vector<double> f(3 * n, -1.0);
+    for (std::size_t i = 0; i < blocks.count(); ++i)
+      many.block_forces(i, true, ConstPointsView<3>(row.x.data(), 3, row.x.cols()),
+                        ConstPointsView<3>(row.v.data(), 3, row.v.cols()),
+                        PointsView<3>(f.data(), 3, row.x.cols()));
+    CHECK(same_bits(f, expected));
   }
 }
 
