@@ -38,11 +38,18 @@ class ParticleSystemD final : public ParticleSystem {
     const unsigned threads = options.threads > 0 ? options.threads : hardware_threads();
     if (threads > 1 && m_.size() >= ParticleSystemOptions::parallel_minimum) {
       team_ = std::make_unique<ThreadTeam>(threads);
-      threads_.team = team_.get();
-      const unsigned blocks = team_->size() * ThreadBlocks::blocks_per_thread;
-      for (unsigned i = 0; i <= blocks; ++i)
-        threads_.start.push_back(
-            static_cast<std::uint32_t>(ThreadTeam::share_begin(m_.size(), blocks, i)));
+      // The derivative's loops run on the team unless the scene collides:
+      // the contact search runs on one thread, and handing the state between
+      // the cores around it cost more than the springs' loops saved (rk4 on
+      // a 64 x 64 cloth of colliding particles, 0.1 s: 2.42 s on one thread,
+      // 2.47 to 2.67 s on two; 4096 balls: 2.2 s against 2.4 to 3.2 s)
+      if (!scene.collision_stiffness) {
+        threads_.team = team_.get();
+        const unsigned blocks = team_->size() * ThreadBlocks::blocks_per_thread;
+        for (unsigned i = 0; i <= blocks; ++i)
+          threads_.start.push_back(
+              static_cast<std::uint32_t>(ThreadTeam::share_begin(m_.size(), blocks, i)));
+      }
     }
     // Only the effects the scene calls for
     if (scene.gravity) {
@@ -52,7 +59,7 @@ class ParticleSystemD final : public ParticleSystem {
     add_springs<false>(scene);
     add_springs<true>(scene);
     if (scene.collision_stiffness) add_collisions(scene, options);
-    sums_by_block_ = team_ && !effects_.empty() &&
+    sums_by_block_ = threads_.team && !effects_.empty() &&
                      std::all_of(effects_.begin(), effects_.end(),
                                  [](const auto& effect) { return effect->sums_by_block(); });
     for (const auto& effect : effects_)
@@ -86,12 +93,12 @@ class ParticleSystemD final : public ParticleSystem {
   // blocks of evaluate_derivative's last loop, so mostly on the thread that
   // summed their forces
   void run_parts(const void* body, PartTask task) const override {
-    if (!team_) {
+    if (!threads_.team) {
       task(body, 0, dimension());
       return;
     }
     const std::size_t half = second_order_size();
-    team_->run(inverse_m_.size(), [&](std::size_t begin, std::size_t end) {
+    threads_.team->run(inverse_m_.size(), [&](std::size_t begin, std::size_t end) {
       task(body, D * begin, D * end);
       task(body, half + D * begin, half + D * end);
     });
@@ -169,7 +176,7 @@ class ParticleSystemD final : public ParticleSystem {
       }
     };
     if (sums_by_block_) {
-      team_->run(threads_.count(), [&](std::size_t first, std::size_t last) {
+      threads_.team->run(threads_.count(), [&](std::size_t first, std::size_t last) {
         for (std::size_t i = first; i < last; ++i) {
           for (std::size_t e = 0; e < effects_.size(); ++e)
             effects_[e]->block_forces(i, e == 0, x, v, f);
@@ -183,8 +190,8 @@ class ParticleSystemD final : public ParticleSystem {
     else
       effects_.front()->set_forces(x, v, f);
     for (std::size_t e = 1; e < effects_.size(); ++e) effects_[e]->add_forces(x, v, f);
-    if (team_)
-      team_->run(inverse_m_.size(), finish);
+    if (threads_.team)
+      threads_.team->run(inverse_m_.size(), finish);
     else
       finish(0, inverse_m_.size());
   }
@@ -351,7 +358,7 @@ class ParticleSystemD final : public ParticleSystem {
   Eigen::Matrix<double, D, Eigen::Dynamic> p_all_;  // initial positions of all particles
   std::vector<double> y0_;
   std::unique_ptr<ThreadTeam> team_;  // null: one thread (it outlives the effects using it)
-  ThreadBlocks threads_;              // team_ and its blocks, which the effects use
+  ThreadBlocks threads_;              // the derivative's team (team_ or none) and its blocks
   std::vector<std::unique_ptr<Effect<D>>> effects_;
   bool sums_by_block_ = false;  // every effect sums by blocks (evaluate_derivative)
   std::vector<std::string> effect_names_;

@@ -32,8 +32,9 @@ enum class ContactSearch { grid, brute_force };  // grid: broad_phase.hpp's Hier
 
 struct ParticleSystemOptions {
   ContactSearch contact_search = ContactSearch::grid;
-  // Threads for the derivative's gravity and spring loops, and for the rows
-  // of the implicit methods' Krylov and multigrid products
+  // Threads for the derivative's gravity and spring loops (not in a scene
+  // with collisions, whose contact search runs on one thread), and for the
+  // rows of the implicit methods' Krylov and multigrid products
   // (OdeSystem::for_each_range); 0: the machine's cores.  Scenes below
   // parallel_minimum free particles run on one thread: on a 32 x 32 cloth
   // (1022) an evaluation takes some 25 us; two threads made it 1.27x faster
@@ -85,7 +86,9 @@ class ParticleSystem : public OdeSystem {
   // A run beyond it is diverged (SolveOptions::largest_magnitude), so no
   // frame ever holds an infinite energy.
   double largest_finite_magnitude() const { return largest_finite_magnitude_; }
-  // The threads the derivative's loops run on (1 below parallel_minimum particles)
+  // The threads the system's loops run on: 1 below parallel_minimum free
+  // particles.  A scene with collisions evaluates its derivative on one
+  // thread and shares only the implicit methods' products (for_each_range).
   virtual unsigned threads() const = 0;
   // Linear momentum sum m_a v_a of the free particles (kg m/s; third entry 0 in 2D).
   virtual Eigen::Vector3d momentum(std::span<const double> y) const = 0;

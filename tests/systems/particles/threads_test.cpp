@@ -54,6 +54,26 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
+// The derivative at a stirred state on each of `counts` threads, to the bits
+// of one thread's
+void check_derivative_on_threads(const Scene& scene, std::initializer_list<unsigned> counts) {
+  const auto one = make_particle_system(scene, {.threads = 1});
+  REQUIRE(one->threads() == 1);
+  const std::vector<double> y = stirred_state(*one);
+  std::vector<double> expected(y.size());
+  one->derivative(0.0, y, expected);
+  for (const unsigned threads : counts) {
+    INFO(threads << " threads");
+    const auto many = make_particle_system(scene, {.threads = threads});
+    REQUIRE(many->threads() == threads);
+    std::vector<double> dydt(y.size(), -1.0);
+    many->derivative(0.0, y, dydt);
+    CHECK(same_bits(dydt, expected));  // the same sums in the same order
+    // Energies and momenta are per state, not per thread
+    CHECK(many->energy(y).total() == one->energy(y).total());
+  }
+}
+
 }  // namespace
 
 TEST_CASE("a thread team covers 0 to n once in contiguous blocks", "[unit][particles][threads]") {
@@ -125,30 +145,16 @@ TEST_CASE(
 
 TEST_CASE("the derivative on 2, 3 and 4 threads has the bits of 1 thread",
           "[unit][particles][threads]") {
-  const Scene scene = hanging_cloth(48);
-  const auto one = make_particle_system(scene, {.threads = 1});
-  REQUIRE(one->threads() == 1);
-  const std::vector<double> y = stirred_state(*one);
-  std::vector<double> expected(y.size());
-  one->derivative(0.0, y, expected);
-  for (const unsigned threads : {2u, 3u, 4u}) {
-    const auto many = make_particle_system(scene, {.threads = threads});
-    REQUIRE(many->threads() == threads);
-    std::vector<double> dydt(y.size(), -1.0);
-    many->derivative(0.0, y, dydt);
-    CHECK(same_bits(dydt, expected));  // the same sums in the same order
-    // Energies and momenta are per state, not per thread
-    CHECK(many->energy(y).total() == one->energy(y).total());
-  }
+  check_derivative_on_threads(hanging_cloth(48), {2u, 3u, 4u});
 }
 
 TEST_CASE(
-    "the derivative with collisions and with springs without dampers on 2 and 3 threads has "
-    "the bits of 1 thread",
+    "a scene with collisions and springs without dampers on 2 and 3 threads has the bits of 1 "
+    "thread",
     "[unit][particles][threads]") {
   // A damped 48 x 48 cloth of colliding particles over a floor, and an
-  // undamped 12 x 12 one: the springs sum by blocks, the collisions do not,
-  // so the system sums effect by effect (not in one loop over the blocks)
+  // undamped 12 x 12 one: the derivative runs on one thread (the contact
+  // search does), the implicit methods' products on the team
   const Scene scene = read_scene_text(
       "dimension = 3\n[gravity]\nacceleration = [0.0, -9.81, 0.0]\n"
       "[collisions]\nstiffness = 1e4\n[[walls]]\npoint = [0.0, -0.01, 0.0]\n"
@@ -160,18 +166,29 @@ TEST_CASE(
       "edge_u = [0.3, 0.0, 0.0]\nedge_v = [0.0, 0.0, 0.3]\nmass = 0.01\n"
       "stiffness = 1e3\ndamping = 0.0\n",
       "collisions.toml");
-  const auto one = make_particle_system(scene, {.threads = 1});
-  const std::vector<double> y = stirred_state(*one);
-  std::vector<double> expected(y.size());
-  one->derivative(0.0, y, expected);
-  CHECK(one->effects() == std::vector<std::string>{"gravity", "springs", "dampers", "collisions"});
-  for (const unsigned threads : {2u, 3u}) {
-    const auto many = make_particle_system(scene, {.threads = threads});
-    REQUIRE(many->threads() == threads);
-    std::vector<double> dydt(y.size(), -1.0);
-    many->derivative(0.0, y, dydt);
-    CHECK(same_bits(dydt, expected));
-  }
+  CHECK(make_particle_system(scene, {.threads = 1})->effects() ==
+        std::vector<std::string>{"gravity", "springs", "dampers", "collisions"});
+  check_derivative_on_threads(scene, {2u, 3u});
+}
+
+TEST_CASE(
+    "a scene whose springs join particles numbered far apart sums them in two passes, to the "
+    "bits of 1 thread",
+    "[unit][particles][threads]") {
+  // 2500 particles on a line, each joined to its neighbour and to particle
+  // 1031 a + 7 mod n: most springs cross between the blocks of 2 threads,
+  // so the springs are summed per particle in two passes
+  const std::size_t n = 2500;
+  std::string text = "dimension = 2\n[gravity]\nacceleration = [0.0, -9.81]\n";
+  for (std::size_t a = 0; a < n; ++a)
+    text += "[[particles]]\nposition = [" + std::to_string(0.01 * static_cast<double>(a)) + ", " +
+            std::to_string(0.1 * std::sin(static_cast<double>(a))) + "]\nmass = 0.01\n";
+  for (std::size_t a = 0; a + 1 < n; ++a)
+    for (const std::size_t b : {a + 1, (1031 * a + 7) % n})
+      if (b != a)
+        text += "[[springs]]\nbetween = [" + std::to_string(a) + ", " + std::to_string(b) +
+                "]\nstiffness = 100.0\nrest_length = 0.02\ndamping = 0.1\n";
+  check_derivative_on_threads(read_scene_text(text, "far.toml"), {2u, 3u});
 }
 
 namespace {
