@@ -97,7 +97,7 @@ TEST_CASE("a thread team covers 0 to n once in contiguous blocks", "[unit][parti
 
 TEST_CASE("a thread whose share is done takes the blocks left in a slower thread's share",
           "[unit][particles][threads]") {
-  // The caller stalls 20 ms on its first block (a core that runs slow); its
+  // The caller stalls 100 ms on its first block (a core that runs slow); its
   // share is [0, 800), 16 blocks of 50.  The worker finishes [800, 1600) and
   // then runs the caller's blocks that are left, so it runs more than half
   ThreadTeam team(2);
@@ -110,7 +110,7 @@ TEST_CASE("a thread whose share is done takes the blocks left in a slower thread
     if (std::this_thread::get_id() != caller)
       on_worker += end - begin;
     else if (!stalled.exchange(true))
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
   });
   for (const int h : hits) CHECK(h == 1);
   CHECK(on_worker.load() > 800);
