@@ -117,8 +117,9 @@ class OdeSystem {
   // An element-wise loop over the state, body(begin, end) on pieces that
   // cover [0, dimension()) once, run where the system's derivative runs each
   // piece: a system that evaluates on several threads runs each piece on the
-  // thread that computes those entries' slopes, so a method's stage sums
-  // stay in that thread's cache.  body must treat each entry alone (a sum
+  // thread that computes those entries' slopes (mostly: a thread done early
+  // may take another's), so a method's stage sums stay in that thread's
+  // cache.  body must treat each entry alone (a sum
   // over the state is not element-wise); then any split gives the same bits.
   // body must not throw, nor call back into the system.  The default is one
   // piece on the caller.

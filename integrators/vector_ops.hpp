@@ -20,8 +20,8 @@ inline void add_scaled_in_place(std::span<double> y, double h, std::span<const d
 }
 
 // The same two, piece by piece on the threads that evaluate the system's
-// derivative (OdeSystem::for_each_part): the same bits, no state moved
-// between cores
+// derivative (OdeSystem::for_each_part): the same bits, and the state
+// mostly stays in the cache of the core that computed it
 inline void add_scaled(const OdeSystem& system, std::span<const double> y, double h,
                        std::span<const double> k, std::span<double> out) {
   system.for_each_part([&](std::size_t begin, std::size_t end) {

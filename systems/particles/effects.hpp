@@ -6,6 +6,7 @@
 // of the state views); a pinned partner enters as a fixed anchor position.
 
 #include <algorithm>
+#include <cassert>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -79,12 +80,15 @@ class JacobianBlocks {
 
 // The system's threads and its blocks of free particles for them, block i
 // holding the particles [start[i], start[i + 1]): blocks_per_thread per
-// thread, so a thread done early takes a whole block of a slower one (see
-// ThreadTeam).  Each boundary between blocks costs the springs across it
-// twice (SpringEffect::index_blocks): of 2, 3, 4 and 8 blocks per thread, 2
-// and 3 ran rk4 on the 64 x 64 and 128 x 128 stiff cloths fastest on 2
-// threads (within 3% of each other; stiff_scale_benchmark), 8 slowest.
-// With one thread, team is null and there are no blocks.
+// thread.  A thread done early takes a block its owner has not started (see
+// ThreadTeam): with two blocks a share, only from a thread more than twice
+// as slow or started late; the long loops of the methods' vector work and
+// the linear solvers split finer.  Each boundary between blocks costs the
+// springs across it twice (SpringEffect::index_blocks): of 2, 3, 4 and 8
+// blocks per thread, 2 and 3 ran rk4 on the 64 x 64 and 128 x 128 stiff
+// cloths fastest on 2 threads (within 3% of each other;
+// stiff_scale_benchmark), 8 slowest.  With one thread, team is null and
+// there are no blocks.
 struct ThreadBlocks {
   static constexpr unsigned blocks_per_thread = 2;
   ThreadTeam* team = nullptr;
@@ -109,9 +113,12 @@ class Effect {
   // every effect does, the system sums them in one loop over the blocks
   virtual bool sums_by_block() const { return false; }
   // f = (set) or f += this effect's forces on the particles of block i
-  // (ThreadBlocks), each particle's terms in the order of add_forces
+  // (ThreadBlocks), each particle's terms in the order of add_forces; only
+  // where sums_by_block()
   virtual void block_forces(std::size_t /*i*/, bool /*set*/, ConstPointsView<D>, ConstPointsView<D>,
-                            PointsView<D>) const {}
+                            PointsView<D>) const {
+    assert(false && "block_forces of an effect that does not sum by blocks");
+  }
   virtual void add_jacobian(ConstPointsView<D> x, ConstPointsView<D> v,
                             JacobianBlocks<D>& J) const = 0;
   virtual void add_energy(ConstPointsView<D> x, Energy& energy) const = 0;
@@ -183,11 +190,8 @@ class SpringEffect final : public Effect<D> {
   // threads: the system's, over free_count particles (it outlives the effect)
   SpringEffect(std::vector<PairSpring> pairs, std::vector<AnchoredSpring> anchored,
                std::size_t free_count, const ThreadBlocks& threads)
-      : pairs_(std::move(pairs)),
-        anchored_(std::move(anchored)),
-        threads_(threads),
-        team_(threads.team) {
-    if (team_ && !index_blocks()) index_incidence(free_count);
+      : pairs_(std::move(pairs)), anchored_(std::move(anchored)), threads_(threads) {
+    if (threads_.team && !index_blocks()) index_incidence(free_count);
   }
 
   // With a team: true where the forces are summed by blocks of particles in
@@ -225,9 +229,9 @@ class SpringEffect final : public Effect<D> {
     // caller can reach, which would reload the views' pointers every spring
     const ConstPointsView<D> x = x_view, v = v_view;
     PointsView<D> f = f_view;
-    if (team_) {
+    if (threads_.team) {
       if (sums_by_block())
-        team_->run(threads_.count(), [&](std::size_t first, std::size_t last) {
+        threads_.team->run(threads_.count(), [&](std::size_t first, std::size_t last) {
           for (std::size_t i = first; i < last; ++i) block_forces(i, false, x, v, f);
         });
       else
@@ -389,11 +393,11 @@ class SpringEffect final : public Effect<D> {
   void add_forces_by_particle(const ConstPointsView<D>& x, const ConstPointsView<D>& v,
                               PointsView<D>& f) const {
     const std::size_t particles = pair_start_.size() - 1;
-    team_->run(particles, [&](std::size_t begin, std::size_t end) {
+    threads_.team->run(particles, [&](std::size_t begin, std::size_t end) {
       for (std::size_t k = owned_start_[begin]; k < owned_start_[end]; ++k)
         pair_forces_.col(k) = pair_force(owned_pairs_[k], x, v);
     });
-    team_->run(particles, [&](std::size_t begin, std::size_t end) {
+    threads_.team->run(particles, [&](std::size_t begin, std::size_t end) {
       for (std::size_t p = begin; p < end; ++p) {
         Vec<D> f_p = f.col(p);
         for (std::size_t k = pair_start_[p]; k < pair_start_[p + 1]; ++k) {
@@ -411,7 +415,6 @@ class SpringEffect final : public Effect<D> {
   std::vector<PairSpring> pairs_;
   std::vector<AnchoredSpring> anchored_;
   const ThreadBlocks& threads_;
-  ThreadTeam* team_;  // threads_.team
   // With a team, by blocks: the lists above
   std::vector<std::uint32_t> block_entry_start_, block_entries_, block_anchored_start_,
       block_anchored_;

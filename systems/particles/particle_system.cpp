@@ -19,6 +19,9 @@ Vec<D> head(const Eigen::Vector3d& v) {
 template <int D>
 class ParticleSystemD final : public ParticleSystem {
  public:
+  // The effects refer to threads_, a member: the system stays where it is built
+  ParticleSystemD(const ParticleSystemD&) = delete;
+  ParticleSystemD& operator=(const ParticleSystemD&) = delete;
   ParticleSystemD(const Scene& scene, const ParticleSystemOptions& options)
       : ParticleSystem(D, scene.particles.size(), count_free(scene)), name_("scene " + scene.name) {
     // Number the free particles in scene order; pinned ones keep their place
@@ -89,9 +92,9 @@ class ParticleSystemD final : public ParticleSystem {
   std::string name() const override { return name_; }
   unsigned threads() const override { return team_ ? team_->size() : 1; }
 
-  // Each block of particles, their positions and their velocities: the
-  // blocks of evaluate_derivative's last loop, so mostly on the thread that
-  // summed their forces
+  // Each block of particles, their positions and their velocities, on the
+  // team's shares of the particles: those of evaluate_derivative's loops, so
+  // mostly on the thread that summed their forces
   void run_parts(const void* body, PartTask task) const override {
     if (!threads_.team) {
       task(body, 0, dimension());

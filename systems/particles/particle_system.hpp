@@ -39,9 +39,9 @@ struct ParticleSystemOptions {
   // parallel_minimum free particles run on one thread: on a 32 x 32 cloth
   // (1022) an evaluation takes some 25 us; two threads made it 1.27x faster
   // alone, and rk4 on it no faster (stiff_scale_benchmark).  Any count gives
-  // the same bits: each spring's force is computed once, each particle adds
-  // its springs' forces in the order of one thread, and each row of a
-  // product is summed in the order of one thread.
+  // the same bits: each particle adds its springs' forces in the order of
+  // one thread (a spring between two threads' blocks is computed by both),
+  // and each row of a product is summed in the order of one thread.
   unsigned threads = 0;
   static constexpr std::size_t parallel_minimum = 2048;
   static constexpr unsigned max_threads = 256;  // more is refused (UsageError)

@@ -11,9 +11,11 @@ namespace {
 // tens of microseconds, about the integrator's work between two evaluations
 constexpr int spin_limit = 2000;
 
-// Blocks per share: enough that a thread 40% slower hands most of its
-// excess to the other (the last block's imbalance is 1/16 of a share), few
-// enough that claiming them (an uncontended atomic add each) costs nothing
+// Blocks per share in a loop of 16 items a share or more: enough that a
+// thread 40% slower hands most of its excess to the other (the last block's
+// imbalance is 1/16 of a share), few enough that claiming them (an
+// uncontended atomic add each) costs nothing.  A shorter loop claims item
+// by item.
 constexpr std::size_t blocks_per_share = 16;
 
 inline void pause() {

@@ -15,4 +15,7 @@ stepwise_add_test_program(test_particles
     ../../experiments/run_stepwise.cpp  # running `stepwise` as a child (shared with test_cli)
   LIBRARIES stepwise::particles stepwise::integrators stepwise::experiments)
 target_compile_definitions(test_particles PRIVATE STEPWISE_BINARY="$<TARGET_FILE:stepwise>")
+# threads_test.cpp sums springs through effects.hpp as the library does:
+# without FMA contraction (systems/particles/CMakeLists.txt)
+target_compile_options(test_particles PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 add_dependencies(test_particles stepwise)

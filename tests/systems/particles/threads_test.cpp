@@ -1,7 +1,7 @@
 // The particle system on several threads gives the bits of one thread: each
-// spring's force is computed once and each particle adds its springs' forces
-// in the one-thread order, and the methods' element-wise stage sums do not
-// depend on how the state is split (OdeSystem::for_each_part).
+// particle adds its springs' forces in the one-thread order (by blocks of
+// particles, or in two passes), and the methods' element-wise stage sums do
+// not depend on how the state is split (OdeSystem::for_each_part).
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <chrono>
@@ -95,25 +95,33 @@ TEST_CASE("a thread team covers 0 to n once in contiguous blocks", "[unit][parti
   }
 }
 
+// Waits until done() holds, for at most 10 s (a bound, not a timing)
+template <class Done>
+void wait_until(const Done& done) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!done() && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+}
+
 TEST_CASE("a thread whose share is done takes the blocks left in a slower thread's share",
           "[unit][particles][threads]") {
-  // The caller stalls 100 ms on its first block (a core that runs slow); its
-  // share is [0, 800), 16 blocks of 50.  The worker finishes [800, 1600) and
-  // then runs the caller's blocks that are left, so it runs more than half
+  // The caller's share is [0, 800), 16 blocks of 50.  It stalls on its first
+  // block (a core that runs slow) until the worker, done with [800, 1600),
+  // has run one of the caller's blocks
   ThreadTeam team(2);
   const auto caller = std::this_thread::get_id();
   std::vector<int> hits(1600, 0);
-  std::atomic<std::size_t> on_worker{0};
-  std::atomic<bool> stalled{false};
+  std::atomic<bool> worker_took_callers{false}, stalled{false};
   team.run(hits.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) ++hits[i];
-    if (std::this_thread::get_id() != caller)
-      on_worker += end - begin;
-    else if (!stalled.exchange(true))
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (std::this_thread::get_id() != caller) {
+      if (begin < 800) worker_took_callers = true;
+    } else if (!stalled.exchange(true)) {
+      wait_until([&] { return worker_took_callers.load(); });
+    }
   });
   for (const int h : hits) CHECK(h == 1);
-  CHECK(on_worker.load() > 800);
+  CHECK(worker_took_callers.load());
 }
 
 TEST_CASE(
@@ -124,12 +132,12 @@ TEST_CASE(
   const auto caller = std::this_thread::get_id();
   std::vector<int> hits(300, 0);
   std::atomic<int> caller_blocks{0};
-  // The workers' blocks are slow, so the caller runs blocks of its own; the
-  // first of them throws (a worker's task must not throw)
+  // The workers' blocks wait until the caller has run one of its own, which
+  // throws (a worker's task must not throw)
   const auto count_then_throw_on_caller = [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) ++hits[i];
     if (std::this_thread::get_id() != caller) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      wait_until([&] { return caller_blocks.load() > 0; });
       return;
     }
     if (caller_blocks++ == 0) throw std::runtime_error("caller's block");
@@ -149,9 +157,35 @@ TEST_CASE("the derivative on 2, 3 and 4 threads has the bits of 1 thread",
 }
 
 TEST_CASE(
-    "a scene with collisions and springs without dampers on 2 and 3 threads has the bits of 1 "
-    "thread",
+    "a damped and an undamped cloth on 2 and 3 threads sum in one loop over the blocks to the "
+    "bits of 1 thread, in 3D with gravity and in 2D without",
     "[unit][particles][threads]") {
+  // Gravity, then the springs without dampers, then those with: each
+  // particle's terms in that order; without gravity the undamped springs
+  // set the forces
+  for (const bool three_d : {true, false}) {
+    INFO((three_d ? "3D, gravity" : "2D, no gravity"));
+    const std::string vec = three_d ? ", 0.0]" : "]";
+    const Scene scene = read_scene_text(
+        std::string(three_d ? "dimension = 3\n[gravity]\nacceleration = [0.0, -9.81, 0.0]\n"
+                            : "dimension = 2\n") +
+            "[[cloths]]\nrows = 48\ncolumns = 48\ncorner = [0.0, 0.0" + vec +
+            "\nedge_u = [1.0, 0.0" + vec + "\nedge_v = [0.0, 1.0" + vec +
+            "\nmass = 0.01\nstiffness = 5e4\nshear_stiffness = 2e4\ndamping = 0.5\n"
+            "pinned = [[0, 0]]\n"
+            "[[cloths]]\nrows = 12\ncolumns = 12\ncorner = [0.0, 1.5" +
+            vec + "\nedge_u = [0.3, 0.0" + vec + "\nedge_v = [0.0, 0.3" + vec +
+            "\nmass = 0.01\nstiffness = 1e3\ndamping = 0.0\n",
+        "two_cloths.toml");
+    CHECK(make_particle_system(scene, {.threads = 1})->effects() ==
+          (three_d ? std::vector<std::string>{"gravity", "springs", "dampers"}
+                   : std::vector<std::string>{"springs", "dampers"}));
+    check_derivative_on_threads(scene, {2u, 3u});
+  }
+}
+
+TEST_CASE("a scene with collisions on 2 and 3 threads evaluates its derivative as on 1 thread",
+          "[unit][particles][threads]") {
   // A damped 48 x 48 cloth of colliding particles over a floor, and an
   // undamped 12 x 12 one: the derivative runs on one thread (the contact
   // search does), the implicit methods' products on the team
@@ -276,7 +310,7 @@ TEST_CASE("explicit methods step a threaded cloth to the bits of one thread",
     std::vector<double> y1 = stirred_state(*one), y2 = y1;
     REQUIRE(make_method(method)->integrate(*one, 0.0, 5e-3, y1, options).status == SolveStatus::ok);
     REQUIRE(make_method(method)->integrate(*two, 0.0, 5e-3, y2, options).status == SolveStatus::ok);
-    CHECK(y1 == y2);
+    CHECK(same_bits(y1, y2));
     CHECK(y1 != stirred_state(*one));  // it moved
   }
 }
