@@ -24,39 +24,56 @@ struct Graph {
 };
 
 Graph strength_graph(const Matrix& A, Eigen::Index block) {
-  // Node matrix: N_IJ = |A_IJ|_F^2 over the block x block blocks
-  const Eigen::Index nodes = A.rows() / block;
-  std::vector<Eigen::Triplet<double>> squares;
-  squares.reserve(static_cast<std::size_t>(A.nonZeros()));
+  // Node I holds the unknowns [block I, block (I + 1)); |A_IJ|_F^2 is summed
+  // block column by block column, each column's entries in increasing row
+  const auto nodes = static_cast<std::size_t>(A.rows() / block);
+  std::vector<double> diagonal(nodes, 0.0), square(nodes, 0.0);
   for (Eigen::Index j = 0; j < A.outerSize(); ++j)
     for (Matrix::InnerIterator it(A, j); it; ++it)
-      squares.emplace_back(static_cast<int>(it.row() / block), static_cast<int>(j / block),
-                           it.value() * it.value());
-  Matrix N(nodes, nodes);
-  N.setFromTriplets(squares.begin(), squares.end());
-  const Eigen::VectorXd diagonal = N.diagonal().cwiseSqrt();
+      if (it.row() / block == j / block)
+        diagonal[static_cast<std::size_t>(j / block)] += it.value() * it.value();
+  for (double& d : diagonal) d = std::sqrt(d);  // |A_II|_F
+  // Strong pairs (I, J) of each block column J, both ways round
+  std::vector<int> seen(nodes, -1), touched;
   std::vector<std::pair<int, int>> edges;
-  edges.reserve(static_cast<std::size_t>(N.nonZeros()));
-  for (Eigen::Index J = 0; J < N.outerSize(); ++J)
-    for (Matrix::InnerIterator it(N, J); it; ++it) {
-      const Eigen::Index I = it.row();
-      if (I == J) continue;
-      if (std::sqrt(it.value()) >= strength_threshold * std::sqrt(diagonal[I] * diagonal[J])) {
-        edges.emplace_back(static_cast<int>(I), static_cast<int>(J));
-        edges.emplace_back(static_cast<int>(J), static_cast<int>(I));
+  for (Eigen::Index first = 0; first < A.outerSize(); first += block) {
+    const auto J = static_cast<int>(first / block);
+    touched.clear();
+    for (Eigen::Index j = first; j < first + block; ++j)
+      for (Matrix::InnerIterator it(A, j); it; ++it) {
+        const auto I = static_cast<std::size_t>(it.row() / block);
+        if (seen[I] != J) {
+          seen[I] = J;
+          square[I] = 0.0;
+          touched.push_back(static_cast<int>(I));
+        }
+        square[I] += it.value() * it.value();
       }
-    }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  Graph graph;
-  graph.start.assign(static_cast<std::size_t>(nodes) + 1, 0);
-  graph.neighbour.reserve(edges.size());
-  for (const auto& [I, J] : edges) {
-    ++graph.start[static_cast<std::size_t>(I) + 1];
-    graph.neighbour.push_back(J);
+    for (const int I : touched)
+      if (I != J && std::sqrt(square[static_cast<std::size_t>(I)]) >=
+                        strength_threshold * std::sqrt(diagonal[static_cast<std::size_t>(I)] *
+                                                       diagonal[static_cast<std::size_t>(J)])) {
+        edges.emplace_back(I, J);
+        edges.emplace_back(J, I);
+      }
   }
-  for (std::size_t I = 0; I < static_cast<std::size_t>(nodes); ++I)
-    graph.start[I + 1] += graph.start[I];
+  // Adjacency lists by counting, each sorted and without repeats
+  Graph graph;
+  graph.start.assign(nodes + 1, 0);
+  for (const auto& edge : edges) ++graph.start[static_cast<std::size_t>(edge.first) + 1];
+  for (std::size_t I = 0; I < nodes; ++I) graph.start[I + 1] += graph.start[I];
+  std::vector<int> next(graph.start.begin(), graph.start.end() - 1);
+  std::vector<int> neighbour(edges.size());
+  for (const auto& [I, J] : edges) neighbour[static_cast<std::size_t>(next[I]++)] = J;
+  graph.neighbour.reserve(edges.size());
+  for (std::size_t I = 0; I < nodes; ++I) {
+    const auto begin = neighbour.begin() + graph.start[I],
+               end = neighbour.begin() + graph.start[I + 1];
+    std::sort(begin, end);
+    graph.start[I] = static_cast<int>(graph.neighbour.size());
+    graph.neighbour.insert(graph.neighbour.end(), begin, std::unique(begin, end));
+  }
+  graph.start[nodes] = static_cast<int>(graph.neighbour.size());
   return graph;
 }
 
@@ -152,15 +169,15 @@ bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
     Matrix P0(A.rows(), coarse);
     P0.setFromTriplets(indicator.begin(), indicator.end());
     Level& level = levels_.emplace_back();
-    if (!finest) level.A.assign(current, loop);
+    if (!finest) level.A.assign(current, loop, block);
     const double omega = 4.0 / (3.0 * jacobi_radius(finest ? fine_rows : level.A, diagonal));
     const Eigen::VectorXd weight = omega * diagonal.cwiseInverse();
     Matrix AP0 = A * P0;
     Matrix P = P0 - weight.asDiagonal() * AP0;
     P.prune(0.0);
     const Matrix R = P.transpose();
-    level.P.assign(P, loop);
-    level.R.assign(R, loop);
+    level.P.assign(P, loop, block);
+    level.R.assign(R, loop, block);
     level.smoother_weight = weight;
     Matrix coarse_A = R * (A * P);
     coarse_A.prune(0.0);
@@ -191,7 +208,7 @@ bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
   // diagonal dominates, so Jacobi sweeps stand in for the coarse solve
   const Eigen::VectorXd diagonal = A.diagonal();
   if (!(diagonal.array().abs() > 0.0).all() || !diagonal.allFinite()) return false;
-  coarsest_A_.assign(A, loop);
+  coarsest_A_.assign(A, loop, block);
   coarsest_weight_ = (4.0 / (3.0 * jacobi_radius(coarsest_A_, diagonal))) * diagonal.cwiseInverse();
   return coarsest_weight_.allFinite();
 }

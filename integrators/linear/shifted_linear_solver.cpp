@@ -214,7 +214,7 @@ void ShiftedLinearSolver::factor(const OdeSystem& system, double t, std::span<co
       --lu_factorizations_left_;
     } else {
       s.loop.system = &system;
-      s.M_rows.assign(s.M, s.loop);
+      s.M_rows.assign(s.M, s.loop, s.block);
       if (preconditioner_ == PreconditionerKind::multigrid
               ? s.multigrid.setup(s.M, s.M_rows, s.block)
               : s.jacobi.setup(s.M)) {

@@ -8,6 +8,18 @@
 // y_i or b_i), the order in which Eigen's product of a column-major matrix
 // adds to that row: so one thread and any split give the bits of Eigen's
 // A * x (compiled without fused multiply-adds, integrators/CMakeLists.txt).
+//
+// A matrix whose entries fill most of aligned B x B blocks (B = 2 or 3: the
+// velocity system of a 2D or 3D particle scene, and the multigrid's levels
+// built from it; at most one missing entry for every two stored) is stored
+// by blocks: one column index per block, the block's values by columns, its
+// missing entries as zeros.  A block row sums its B rows side by side, each
+// still over its columns left to right, reading one index per B^2 values
+// where rows read one per value: on the 128 x 128 cloth's velocity system
+// 8.4 bytes a nonzero instead of 12, and the product 1.6 times as fast.  A
+// stored zero adds a term 0 x_j = +-0, which changes no sum: the bits are
+// those of Eigen's product but for the sign of a zero sum from a start of
+// -0, and where x_j is not finite.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -24,20 +36,25 @@ class SparseRows {
   static constexpr Eigen::Index parallel_nonzeros = 20000;
 
   SparseRows() = default;
-  // A copied by rows; its products run on loop (which must outlive them)
-  explicit SparseRows(const Eigen::SparseMatrix<double>& A, const RowLoop& loop = one_thread()) {
-    assign(A, loop);
+  // A copied by rows, or by block x block blocks where they hold its entries
+  // (block 2 or 3, above); its products run on loop (which must outlive them)
+  explicit SparseRows(const Eigen::SparseMatrix<double>& A, const RowLoop& loop = one_thread(),
+                      Eigen::Index block = 1) {
+    assign(A, loop, block);
   }
-  SparseRows(const Eigen::SparseMatrix<double>&, RowLoop&&) = delete;  // the loop is referenced
+  SparseRows(const Eigen::SparseMatrix<double>&, RowLoop&&, Eigen::Index = 1) = delete;
   // The same, into this one's arrays: a matrix of no more nonzeros than an
   // earlier one allocates nothing (the implicit methods assign each new
   // Jacobian's matrix)
-  void assign(const Eigen::SparseMatrix<double>& A, const RowLoop& loop = one_thread());
-  void assign(const Eigen::SparseMatrix<double>&, RowLoop&&) = delete;
+  void assign(const Eigen::SparseMatrix<double>& A, const RowLoop& loop = one_thread(),
+              Eigen::Index block = 1);
+  void assign(const Eigen::SparseMatrix<double>&, RowLoop&&, Eigen::Index = 1) = delete;
 
   Eigen::Index rows() const { return rows_; }
   Eigen::Index cols() const { return cols_; }
   Eigen::Index nonzeros() const { return static_cast<Eigen::Index>(value_.size()); }
+  // 1 when stored by rows, else the size of the blocks it is stored by
+  Eigen::Index block() const { return block_; }
   const RowLoop& loop() const { return *loop_; }
 
   // y = A x
@@ -48,13 +65,19 @@ class SparseRows {
   void residual(const Eigen::VectorXd& b, const Eigen::VectorXd& x, Eigen::VectorXd& r) const;
 
  private:
-  template <class Row>
-  void over_rows(const Row& row) const;
+  Eigen::Index count_blocks(const Eigen::SparseMatrix<double>& A, Eigen::Index block);
+  void assign_rows(const Eigen::SparseMatrix<double>& A);
+  void assign_blocks(const Eigen::SparseMatrix<double>& A, Eigen::Index block);
+  template <bool Subtract, class First>
+  void over_rows(const Eigen::VectorXd& x, const First& first, Eigen::VectorXd& out) const;
 
   // Compressed rows: row i's entries are [start_[i], start_[i + 1]) of
-  // column_ and value_, by increasing column
-  Eigen::Index rows_ = 0, cols_ = 0;
-  std::vector<int> start_, column_, next_;  // next_: assign's work, one per row
+  // column_ and value_, by increasing column.  By blocks (block_ > 1) the
+  // same over block rows: block k is at block column column_[k], its values
+  // value_[B^2 k, B^2 (k + 1)) by columns
+  Eigen::Index rows_ = 0, cols_ = 0, block_ = 1;
+  std::vector<int> start_, column_;
+  std::vector<int> next_, seen_;  // assign's work, one per row or block row
   std::vector<double> value_;
   const RowLoop* loop_ = &one_thread();
 };

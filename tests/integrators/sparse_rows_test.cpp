@@ -43,6 +43,23 @@ bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
          std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
 }
 
+// M's three products with x (and b) have the bits of Eigen's with A
+void check_products(const SparseRows& M, const Matrix& A, const Eigen::VectorXd& x,
+                    const Eigen::VectorXd& b) {
+  const Eigen::VectorXd expected_product = A * x;
+  Eigen::VectorXd expected_sum = b;
+  expected_sum.noalias() += A * x;
+  Eigen::VectorXd expected_residual = b;
+  expected_residual.noalias() -= A * x;
+  Eigen::VectorXd product, sum = b, residual;
+  M.multiply(x, product);
+  M.add_product(x, sum);
+  M.residual(b, x, residual);
+  CHECK(same_bits(product, expected_product));
+  CHECK(same_bits(sum, expected_sum));
+  CHECK(same_bits(residual, expected_residual));
+}
+
 // n x n, nonsymmetric, about 12 entries a row over six orders of magnitude
 // (so the order of a row's sum shows in its last bits); row 5 is empty and
 // row 6 holds a stored zero, which products keep as Eigen's do
@@ -72,10 +89,6 @@ TEST_CASE("products by rows have the bits of Eigen's, on one thread and split ov
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(3000, 0.5, 1.5).array().exp();
   REQUIRE(A.coeff(6, 0) == 0.0);
   const Eigen::VectorXd expected_product = A * x;
-  Eigen::VectorXd expected_sum = b;
-  expected_sum.noalias() += A * x;
-  Eigen::VectorXd expected_residual = b;
-  expected_residual.noalias() -= A * x;
 
   // A row summed right to left differs from Eigen's somewhere: the
   // comparisons below see the order, not only the value
@@ -100,22 +113,64 @@ TEST_CASE("products by rows have the bits of Eigen's, on one thread and split ov
   for (const Matrix* source : {&A, static_cast<const Matrix*>(&uncompressed)})
     for (const RowLoop* loop : {&one_thread(), static_cast<const RowLoop*>(&threads)}) {
       const SparseRows M(*source, *loop);
-      Eigen::VectorXd product, sum = b, residual;
+      check_products(M, A, x, b);
+      Eigen::VectorXd product;
       M.multiply(x, product);
-      M.add_product(x, sum);
-      M.residual(b, x, residual);
-      CHECK(same_bits(product, expected_product));
-      CHECK(same_bits(sum, expected_sum));
-      CHECK(same_bits(residual, expected_residual));
       CHECK(product[5] == 0.0);  // the empty row
       CHECK(std::signbit(product[5]) == std::signbit(expected_product[5]));
     }
-  CHECK(threads.loops == 6);
+  CHECK(threads.loops == 8);  // four products of each matrix on the threads
   // Below 20000 nonzeros a product stays on the caller
   const SparseRows small(scattered(100), threads);
   Eigen::VectorXd y;
   small.multiply(Eigen::VectorXd::Ones(100), y);
-  CHECK(threads.loops == 6);
+  CHECK(threads.loops == 8);
+}
+
+// (3 R) x (3 C) in 3 x 3 blocks, about 9 a block row (the diagonal one
+// where it exists) over six orders of magnitude; with `missing`, every
+// fifth block lacks its entries (0, 1) and (2, 0), so 2/45 of the blocks'
+// entries are missing
+Matrix in_blocks(int R, int C, bool missing) {
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int I = 0; I < R; ++I)
+    for (int k = 0; k < 9; ++k) {
+      const int J = k == 0 ? I % C : static_cast<int>((I * 7919L + k * 104729L) % C);
+      for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) {
+          if (missing && (I + k) % 5 == 0 && ((r == 0 && c == 1) || (r == 2 && c == 0))) continue;
+          entries.emplace_back(3 * I + r, 3 * J + c,
+                               std::pow(10.0, (k + r + c) % 7 - 3) * std::cos(I + 3.0 * k + r - c));
+        }
+    }
+  Matrix A(3 * R, 3 * C);
+  A.setFromTriplets(entries.begin(), entries.end());
+  return A;
+}
+
+TEST_CASE("products by 3 x 3 blocks have the bits of Eigen's, whole or with missing entries",
+          "[unit][linear][threads]") {
+  // A block row sums its three rows side by side, each over its columns in
+  // increasing order: Eigen's order.  A missing entry is stored as a zero,
+  // whose term 0 x_j = +-0 changes no sum (b has no -0 start).
+  const UnevenThreads threads;
+  for (const bool missing : {false, true})
+    for (const int C : {1000, 400}) {  // square, and rectangular as the multigrid's P
+      const Matrix A = in_blocks(1000, C, missing);
+      const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(A.cols(), -2.0, 3.0).array().sin();
+      const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), 0.5, 1.5).array().exp();
+      for (const RowLoop* loop : {&one_thread(), static_cast<const RowLoop*>(&threads)}) {
+        const SparseRows M(A, *loop, 3);
+        REQUIRE(M.block() == 3);
+        CHECK(M.nonzeros() >= A.nonZeros());
+        check_products(M, A, x, b);
+      }
+    }
+  // Entries that fill too little of their blocks stay in rows: the scattered
+  // matrix, and the block matrix asked for 2 x 2 blocks that do not align
+  CHECK(SparseRows(scattered(3000), one_thread(), 3).block() == 1);
+  CHECK(SparseRows(in_blocks(1000, 1000, false), one_thread(), 2).block() == 1);
+  CHECK(SparseRows(in_blocks(1000, 1000, false), one_thread(), 4).block() == 1);
 }
 
 TEST_CASE("BiCGSTAB with the multigrid on three threads has the bits of one thread",
