@@ -48,21 +48,45 @@ class JacobianBlocks {
 
   // df_a/dq_b += G; q is the velocity (else the position) of b.
   void add(std::size_t a, std::size_t b, bool velocity, const Mat<D>& G) {
-    places_.push_back({static_cast<std::uint32_t>(a),
-                       static_cast<std::uint32_t>((velocity ? free_count_ : 0) + b)});
-    for (int i = 0; i < D; ++i)
-      for (int j = 0; j < D; ++j) values_.push_back(G(i, j));
+    set(extend(1), a, b, velocity, G);
   }
   // A pair force (f_b = -f_a) whose f_a depends on q_b - q_a, with G = df_a/dq_b:
   //   df_a/dq_b = G, df_a/dq_a = -G, df_b/dq_a = G, df_b/dq_b = -G.
   void add_pair(std::size_t a, std::size_t b, bool velocity, const Mat<D>& G) {
-    add(a, b, velocity, G);
-    add(a, a, velocity, -G);
-    add(b, a, velocity, G);
-    add(b, b, velocity, -G);
+    set_pair(extend(4), a, b, velocity, G);
+  }
+  // Room for `count` more blocks, for set and set_pair: the first one's index.
+  // Blocks written by index on several threads, each at its own, keep the
+  // order that adding them one by one gives.
+  std::size_t extend(std::size_t count) {
+    const std::size_t first = places_.size();
+    places_.resize(first + count);
+    values_.resize((first + count) * D * D);
+    return first;
+  }
+  // Block k is df_a/dq_b = G (as add)
+  void set(std::size_t k, std::size_t a, std::size_t b, bool velocity, const Mat<D>& G) {
+    places_[k] = {static_cast<std::uint32_t>(a),
+                  static_cast<std::uint32_t>((velocity ? free_count_ : 0) + b)};
+    double* value = values_.data() + k * D * D;
+    for (int i = 0; i < D; ++i)
+      for (int j = 0; j < D; ++j) value[D * i + j] = G(i, j);
+  }
+  // Blocks k to k + 3 are add_pair's four
+  void set_pair(std::size_t k, std::size_t a, std::size_t b, bool velocity, const Mat<D>& G) {
+    set(k, a, b, velocity, G);
+    set(k + 1, a, a, velocity, -G);
+    set(k + 2, b, a, velocity, G);
+    set(k + 3, b, b, velocity, -G);
   }
   // A force on a from a pinned partner, G = df_a/dq_partner: only df_a/dq_a = -G remains.
-  void add_anchored(std::size_t a, bool velocity, const Mat<D>& G) { add(a, a, velocity, -G); }
+  void add_anchored(std::size_t a, bool velocity, const Mat<D>& G) {
+    set_anchored(extend(1), a, velocity, G);
+  }
+  // Block k is add_anchored's
+  void set_anchored(std::size_t k, std::size_t a, bool velocity, const Mat<D>& G) {
+    set(k, a, a, velocity, -G);
+  }
 
   // The free particles: where the velocity blocks start
   void set_free_count(std::size_t free_count) { free_count_ = free_count; }
@@ -247,28 +271,49 @@ class SpringEffect final : public Effect<D> {
     for (const AnchoredSpring& s : anchored_) f.col(s.a) += anchored_force(s, x, v);
   }
 
+  // Each spring's blocks at their own places, in the order of one thread's
+  // loop, the springs split over the team's threads
   void add_jacobian(ConstPointsView<D> x, ConstPointsView<D> v,
                     JacobianBlocks<D>& J) const override {
     // The definite form drops the dampers' position gains: they are not
     // symmetric (Baraff & Witkin 1998, section 5.2)
     const bool definite = J.definite();
-    for (const PairSpring& s : pairs_) {
-      const Separation<D> sep = separation<D>(x.col(s.a), x.col(s.b));
-      Mat<D> K = spring_stiffness<D>(sep, s.k, s.l_ab, definite);
-      if constexpr (Damped) {
-        if (!definite) K += damper_position_gain<D>(sep, v.col(s.a), v.col(s.b), s.c);
-        J.add_pair(s.a, s.b, true, damper_velocity_gain<D>(sep, s.c));
+    constexpr std::size_t per_pair = Damped ? 8 : 4, per_anchored = Damped ? 2 : 1;
+    const std::size_t pairs_first = J.extend(per_pair * pairs_.size());
+    const std::size_t anchored_first = J.extend(per_anchored * anchored_.size());
+    const auto pair_blocks = [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const PairSpring& s = pairs_[i];
+        std::size_t k = pairs_first + per_pair * i;
+        const Separation<D> sep = separation<D>(x.col(s.a), x.col(s.b));
+        Mat<D> K = spring_stiffness<D>(sep, s.k, s.l_ab, definite);
+        if constexpr (Damped) {
+          if (!definite) K += damper_position_gain<D>(sep, v.col(s.a), v.col(s.b), s.c);
+          J.set_pair(k, s.a, s.b, true, damper_velocity_gain<D>(sep, s.c));
+          k += 4;
+        }
+        J.set_pair(k, s.a, s.b, false, K);
       }
-      J.add_pair(s.a, s.b, false, K);
-    }
-    for (const AnchoredSpring& s : anchored_) {
-      const Separation<D> sep = separation<D>(x.col(s.a), s.anchor);
-      Mat<D> K = spring_stiffness<D>(sep, s.k, s.l_ab, definite);
-      if constexpr (Damped) {
-        if (!definite) K += damper_position_gain<D>(sep, v.col(s.a), Vec<D>::Zero(), s.c);
-        J.add_anchored(s.a, true, damper_velocity_gain<D>(sep, s.c));
+    };
+    const auto anchored_blocks = [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const AnchoredSpring& s = anchored_[i];
+        std::size_t k = anchored_first + per_anchored * i;
+        const Separation<D> sep = separation<D>(x.col(s.a), s.anchor);
+        Mat<D> K = spring_stiffness<D>(sep, s.k, s.l_ab, definite);
+        if constexpr (Damped) {
+          if (!definite) K += damper_position_gain<D>(sep, v.col(s.a), Vec<D>::Zero(), s.c);
+          J.set_anchored(k++, s.a, true, damper_velocity_gain<D>(sep, s.c));
+        }
+        J.set_anchored(k, s.a, false, K);
       }
-      J.add_anchored(s.a, false, K);
+    };
+    if (threads_.team) {
+      threads_.team->run(pairs_.size(), pair_blocks);
+      threads_.team->run(anchored_.size(), anchored_blocks);
+    } else {
+      pair_blocks(0, pairs_.size());
+      anchored_blocks(0, anchored_.size());
     }
   }
 

@@ -227,16 +227,23 @@ class ParticleSystemD final : public ParticleSystem {
     J.value.assign(J.column.size(), 0.0);
     for (std::size_t r = 0; r < half; ++r) J.value[J.row_start[r] + 1] = 1.0;  // p' = v
     // Row i of block k, times 1/m_a, into the D slots from block_offset_[k] of
-    // J's row half + D a + i; each slot's terms in the blocks' order
-    const double* value = blocks_.values().data();
-    for (std::size_t k = 0; k < places.size(); ++k) {
-      const std::size_t a = places[k].row;
-      const double w = inverse_m_[a];
-      for (int i = 0; i < D; ++i, value += D) {
-        double* slot = J.value.data() + J.row_start[half + D * a + i] + block_offset_[k];
-        for (int j = 0; j < D; ++j) slot[j] += value[j] * w;
+    // J's row half + D a + i; each slot's terms in the blocks' order, particle
+    // a's blocks in their order (row_blocks_), so any split of the
+    // particles over the threads sums as one thread
+    const double* values = blocks_.values().data();
+    for_each_range(inverse_m_.size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t a = begin; a < end; ++a) {
+        const double w = inverse_m_[a];
+        for (std::size_t b = row_fill_[a]; b < row_fill_[a + 1]; ++b) {
+          const std::uint32_t k = row_blocks_[b];
+          const double* value = values + std::size_t{k} * D * D;
+          for (int i = 0; i < D; ++i, value += D) {
+            double* slot = J.value.data() + J.row_start[half + D * a + i] + block_offset_[k];
+            for (int j = 0; j < D; ++j) slot[j] += value[j] * w;
+          }
+        }
       }
-    }
+    });
   }
 
   // J's pattern from the blocks' places: particle a's column blocks, sorted
@@ -256,6 +263,7 @@ class ParticleSystemD final : public ParticleSystem {
     row_next_.assign(row_fill_.begin(), row_fill_.end() - 1);
     for (std::size_t k = 0; k < places.size(); ++k)
       by_row_[row_next_[places[k].row]++] = static_cast<std::uint32_t>(k);
+    row_blocks_ = by_row_;  // each row's blocks in their order, before by_row_ is sorted
     block_offset_.resize(places.size());
     pattern_row_start_.assign(n + 1, 0);
     pattern_column_.clear();
@@ -371,7 +379,7 @@ class ParticleSystemD final : public ParticleSystem {
   // blocks bucketed by row, and the bucket starts and fill cursors.
   mutable std::vector<typename JacobianBlocks<D>::Place> pattern_places_;
   mutable std::vector<std::size_t> pattern_row_start_, pattern_column_;
-  mutable std::vector<std::uint32_t> block_offset_, by_row_;
+  mutable std::vector<std::uint32_t> block_offset_, by_row_, row_blocks_;
   mutable std::vector<std::size_t> row_fill_, row_next_;
 };
 

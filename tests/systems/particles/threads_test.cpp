@@ -54,14 +54,17 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-// The derivative at a stirred state on each of `counts` threads, to the bits
-// of one thread's
+// The derivative and both forms of the sparse Jacobian at a stirred state
+// on each of `counts` threads, to the bits of one thread's
 void check_derivative_on_threads(const Scene& scene, std::initializer_list<unsigned> counts) {
   const auto one = make_particle_system(scene, {.threads = 1});
   REQUIRE(one->threads() == 1);
   const std::vector<double> y = stirred_state(*one);
   std::vector<double> expected(y.size());
   one->derivative(0.0, y, expected);
+  SparseMatrixCsr expected_J, expected_W;
+  one->sparse_jacobian(0.0, y, expected_J);
+  one->definite_sparse_jacobian(0.0, y, expected_W);
   for (const unsigned threads : counts) {
     INFO(threads << " threads");
     const auto many = make_particle_system(scene, {.threads = threads});
@@ -69,6 +72,19 @@ void check_derivative_on_threads(const Scene& scene, std::initializer_list<unsig
     std::vector<double> dydt(y.size(), -1.0);
     many->derivative(0.0, y, dydt);
     CHECK(same_bits(dydt, expected));  // the same sums in the same order
+    // Each Jacobian entry's terms in the same order
+    for (const bool definite : {false, true}) {
+      INFO((definite ? "definite form" : "exact Jacobian"));
+      SparseMatrixCsr J;
+      if (definite)
+        many->definite_sparse_jacobian(0.0, y, J);
+      else
+        many->sparse_jacobian(0.0, y, J);
+      const SparseMatrixCsr& expected_of = definite ? expected_W : expected_J;
+      CHECK(J.row_start == expected_of.row_start);
+      CHECK(J.column == expected_of.column);
+      CHECK(same_bits(J.value, expected_of.value));
+    }
     // Energies and momenta are per state, not per thread
     CHECK(many->energy(y).total() == one->energy(y).total());
   }
