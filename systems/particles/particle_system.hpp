@@ -32,16 +32,18 @@ enum class ContactSearch { grid, brute_force };  // grid: broad_phase.hpp's Hier
 
 struct ParticleSystemOptions {
   ContactSearch contact_search = ContactSearch::grid;
-  // Threads for the derivative's gravity and spring loops (not in a scene
-  // with collisions, whose contact search runs on one thread), and for the
-  // rows of the implicit methods' Krylov and multigrid products
+  // Threads for the derivative's gravity and spring loops and the springs'
+  // Jacobian blocks (not in a scene with collisions, whose contact search
+  // runs on one thread), and for the rows of the Jacobian's assembly and of
+  // the implicit methods' Krylov and multigrid products
   // (OdeSystem::for_each_range); 0: the machine's cores.  Scenes below
   // parallel_minimum free particles run on one thread: on a 32 x 32 cloth
   // (1022) an evaluation takes some 25 us; two threads made it 1.27x faster
   // alone, and rk4 on it no faster (stiff_scale_benchmark).  Any count gives
   // the same bits: each particle adds its springs' forces in the order of
   // one thread (a spring between two threads' blocks is computed by both),
-  // and each row of a product is summed in the order of one thread.
+  // and each Jacobian entry and each row of a product is summed in the
+  // order of one thread.
   unsigned threads = 0;
   static constexpr std::size_t parallel_minimum = 2048;
   static constexpr unsigned max_threads = 256;  // more is refused (UsageError)
