@@ -127,50 +127,52 @@ TEST_CASE("products by rows have the bits of Eigen's, on one thread and split ov
   CHECK(threads.loops == 8);
 }
 
-// (3 R) x (3 C) in 3 x 3 blocks, about 9 a block row (the diagonal one
+// (B R) x (B C) in B x B blocks, about 9 a block row (the diagonal one
 // where it exists) over six orders of magnitude; with `missing`, every
-// fifth block lacks its entries (0, 1) and (2, 0), so 2/45 of the blocks'
-// entries are missing
-Matrix in_blocks(int R, int C, bool missing) {
+// fifth block lacks its entry (0, 1) (and (2, 0) for B = 3)
+Matrix in_blocks(int R, int C, int B, bool missing) {
   std::vector<Eigen::Triplet<double>> entries;
   for (int I = 0; I < R; ++I)
     for (int k = 0; k < 9; ++k) {
       const int J = k == 0 ? I % C : static_cast<int>((I * 7919L + k * 104729L) % C);
-      for (int c = 0; c < 3; ++c)
-        for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < B; ++c)
+        for (int r = 0; r < B; ++r) {
           if (missing && (I + k) % 5 == 0 && ((r == 0 && c == 1) || (r == 2 && c == 0))) continue;
-          entries.emplace_back(3 * I + r, 3 * J + c,
+          entries.emplace_back(B * I + r, B * J + c,
                                std::pow(10.0, (k + r + c) % 7 - 3) * std::cos(I + 3.0 * k + r - c));
         }
     }
-  Matrix A(3 * R, 3 * C);
+  Matrix A(B * R, B * C);
   A.setFromTriplets(entries.begin(), entries.end());
   return A;
 }
 
-TEST_CASE("products by 3 x 3 blocks have the bits of Eigen's, whole or with missing entries",
+TEST_CASE("products by 2 x 2 and 3 x 3 blocks have the bits of Eigen's, whole or with missing "
+          "entries",
           "[unit][linear][threads]") {
-  // A block row sums its three rows side by side, each over its columns in
+  // A block row sums its rows side by side, each over its columns in
   // increasing order: Eigen's order.  A missing entry is stored as a zero,
   // whose term 0 x_j = +-0 changes no sum (b has no -0 start).
   const UnevenThreads threads;
-  for (const bool missing : {false, true})
-    for (const int C : {1000, 400}) {  // square, and rectangular as the multigrid's P
-      const Matrix A = in_blocks(1000, C, missing);
-      const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(A.cols(), -2.0, 3.0).array().sin();
-      const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), 0.5, 1.5).array().exp();
-      for (const RowLoop* loop : {&one_thread(), static_cast<const RowLoop*>(&threads)}) {
-        const SparseRows M(A, *loop, 3);
-        REQUIRE(M.block() == 3);
-        CHECK(M.nonzeros() >= A.nonZeros());
-        check_products(M, A, x, b);
+  for (const int B : {2, 3})
+    for (const bool missing : {false, true})
+      for (const int C : {1000, 400}) {  // square, and rectangular as the multigrid's P
+        INFO(B << " x " << B << " blocks, " << C << " block columns" << (missing ? ", missing" : ""));
+        const Matrix A = in_blocks(1000, C, B, missing);
+        const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(A.cols(), -2.0, 3.0).array().sin();
+        const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), 0.5, 1.5).array().exp();
+        for (const RowLoop* loop : {&one_thread(), static_cast<const RowLoop*>(&threads)}) {
+          const SparseRows M(A, *loop, B);
+          REQUIRE(M.block() == B);
+          CHECK(M.nonzeros() >= A.nonZeros());
+          check_products(M, A, x, b);
+        }
       }
-    }
   // Entries that fill too little of their blocks stay in rows: the scattered
-  // matrix, and the block matrix asked for 2 x 2 blocks that do not align
+  // matrix, and 3 x 3 blocks read as 2 x 2 ones, which they do not align with
   CHECK(SparseRows(scattered(3000), one_thread(), 3).block() == 1);
-  CHECK(SparseRows(in_blocks(1000, 1000, false), one_thread(), 2).block() == 1);
-  CHECK(SparseRows(in_blocks(1000, 1000, false), one_thread(), 4).block() == 1);
+  CHECK(SparseRows(in_blocks(1000, 1000, 3, false), one_thread(), 2).block() == 1);
+  CHECK(SparseRows(in_blocks(1000, 1000, 3, false), one_thread(), 4).block() == 1);
 }
 
 TEST_CASE("BiCGSTAB with the multigrid on three threads has the bits of one thread",
