@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(stepwise VERSION 0.2.0 LANGUAGES CXX)
+project(stepwise VERSION 0.3.0 LANGUAGES CXX)
 
 # Configure with a preset (CMakePresets.json): release, debug or asan.
 set(CMAKE_CXX_STANDARD 20)
@@ -101,7 +101,7 @@ if(STEPWISE_PYTHON_MODULE)
 endif()
 
 # cmake --install: the public headers, the libraries and their CMake package
-# (find_package(stepwise 0.2) and stepwise::integrators, stepwise::systems,
+# (find_package(stepwise 0.3) and stepwise::integrators, stepwise::systems,
 # stepwise::experiments, stepwise::cli), the program, the figure scripts and
 # the example scenes.
 set(stepwise_public_headers
@@ -140,7 +140,7 @@ install(EXPORT stepwiseTargets NAMESPACE stepwise::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stepwise)
 include(CMakePackageConfigHelpers)
 file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/stepwiseConfig.cmake @ONLY CONTENT [=[
-# stepwise @PROJECT_VERSION@: find_package(stepwise 0.2 REQUIRED), then link
+# stepwise @PROJECT_VERSION@: find_package(stepwise 0.3 REQUIRED), then link
 # stepwise::integrators (every method by name), stepwise::systems (reference
 # problems), stepwise::particles (scenes), stepwise::experiments (the
 # experiments) or stepwise::cli (the command line as run_command_line).

@@ -6,7 +6,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(stepwise_user_method LANGUAGES CXX)
 
-find_package(stepwise 0.2 REQUIRED)
+find_package(stepwise 0.3 REQUIRED)
 find_package(Catch2 2.13 REQUIRED)
 
 # The method, in a library of its own for the three programs below

@@ -6,7 +6,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(stepwise_user_system LANGUAGES CXX)
 
-find_package(stepwise 0.2 REQUIRED)
+find_package(stepwise 0.3 REQUIRED)
 
 add_executable(lotka_volterra_cost lotka_volterra_cost.cpp lotka_volterra.cpp)
 target_link_libraries(lotka_volterra_cost PRIVATE stepwise::experiments)

@@ -2,7 +2,7 @@
 # project that has nothing but find_package(stepwise).
 cmake_minimum_required(VERSION 3.25)
 project(stepwise_header_check LANGUAGES CXX)
-find_package(stepwise 0.2 REQUIRED)
+find_package(stepwise 0.3 REQUIRED)
 get_filename_component(include_dir "${stepwise_DIR}/../../../include" ABSOLUTE)
 file(GLOB_RECURSE headers RELATIVE ${include_dir} ${include_dir}/stepwise/*.hpp)
 if(NOT headers)
