@@ -140,7 +140,9 @@ double jacobi_radius(const SparseRows& A, const Eigen::VectorXd& diagonal) {
 
 bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
                                Eigen::Index block) {
-  assert(fine_rows.rows() == fine.rows() && fine_rows.nonzeros() == fine.nonZeros());
+  // (by blocks, fine_rows holds the blocks' missing entries too)
+  assert(fine_rows.rows() == fine.rows() && fine_rows.cols() == fine.cols() &&
+         fine_rows.nonzeros() >= fine.nonZeros());
   if (block < 1 || fine.rows() % block != 0) block = 1;
   levels_.clear();
   levels_.reserve(max_levels);  // levels are built in place: no reallocation moves them

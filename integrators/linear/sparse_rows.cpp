@@ -38,7 +38,7 @@ void row_sums(const int* start, const int* column, const double* value, const do
     double sum[B];
     for (int r = 0; r < B; ++r) sum[r] = first(B * I + r);
     for (int k = start[I]; k < start[I + 1]; ++k) {
-      const double* a = value + B * B * k;
+      const double* a = value + std::size_t{B * B} * static_cast<std::size_t>(k);
       const double* x_block = x + B * column[k];
       for (int c = 0; c < B; ++c)
         for (int r = 0; r < B; ++r) {

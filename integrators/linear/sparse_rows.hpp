@@ -16,7 +16,9 @@
 // missing entries as zeros.  A block row sums its B rows side by side, each
 // still over its columns left to right, reading one index per B^2 values
 // where rows read one per value: on the 128 x 128 cloth's velocity system
-// 8.4 bytes a nonzero instead of 12, and the product 1.6 times as fast.  A
+// 8.4 bytes a nonzero instead of 12, and a product twice as fast (0.15 ns a
+// nonzero against 0.31, repeated on one matrix; the linearized backward
+// Euler step 1.6 times as fast, stiff_scale_benchmark).  A
 // stored zero adds a term 0 x_j = +-0, which changes no sum: the bits are
 // those of Eigen's product but for the sign of a zero sum from a start of
 // -0, and where x_j is not finite.

@@ -129,15 +129,19 @@ TEST_CASE("products by rows have the bits of Eigen's, on one thread and split ov
 
 // (B R) x (B C) in B x B blocks, about 9 a block row (the diagonal one
 // where it exists) over six orders of magnitude; with `missing`, every
-// fifth block lacks its entry (0, 1) (and (2, 0) for B = 3)
+// fifth block lacks its entry (0, 1) (and (2, 0) for B = 3), block row 7
+// is empty and the first row of block row 11 too (its blocks' first rows
+// all padding)
 Matrix in_blocks(int R, int C, int B, bool missing) {
   std::vector<Eigen::Triplet<double>> entries;
   for (int I = 0; I < R; ++I)
     for (int k = 0; k < 9; ++k) {
+      if (missing && I == 7) continue;
       const int J = k == 0 ? I % C : static_cast<int>((I * 7919L + k * 104729L) % C);
       for (int c = 0; c < B; ++c)
         for (int r = 0; r < B; ++r) {
           if (missing && (I + k) % 5 == 0 && ((r == 0 && c == 1) || (r == 2 && c == 0))) continue;
+          if (missing && I == 11 && r == 0) continue;
           entries.emplace_back(B * I + r, B * J + c,
                                std::pow(10.0, (k + r + c) % 7 - 3) * std::cos(I + 3.0 * k + r - c));
         }
@@ -159,14 +163,25 @@ TEST_CASE("products by 2 x 2 and 3 x 3 blocks have the bits of Eigen's, whole or
       for (const int C : {1000, 400}) {  // square, and rectangular as the multigrid's P
         INFO(B << " x " << B << " blocks, " << C << " block columns" << (missing ? ", missing" : ""));
         const Matrix A = in_blocks(1000, C, B, missing);
+        REQUIRE(A.nonZeros() >= SparseRows::parallel_nonzeros);
         const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(A.cols(), -2.0, 3.0).array().sin();
         const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), 0.5, 1.5).array().exp();
-        for (const RowLoop* loop : {&one_thread(), static_cast<const RowLoop*>(&threads)}) {
-          const SparseRows M(A, *loop, B);
-          REQUIRE(M.block() == B);
-          CHECK(M.nonzeros() >= A.nonZeros());
-          check_products(M, A, x, b);
-        }
+        // A copy made by inserts, not compressed, gives the same blocks
+        Matrix uncompressed(A.rows(), A.cols());
+        uncompressed.reserve(Eigen::VectorXi::Constant(A.cols(), 32));
+        for (Eigen::Index j = 0; j < A.outerSize(); ++j)
+          for (Matrix::InnerIterator it(A, j); it; ++it)
+            uncompressed.insert(it.row(), j) = it.value();
+        REQUIRE_FALSE(uncompressed.isCompressed());
+        for (const Matrix* source : {&A, static_cast<const Matrix*>(&uncompressed)})
+          for (const RowLoop* loop : {&one_thread(), static_cast<const RowLoop*>(&threads)}) {
+            const int loops = threads.loops;
+            const SparseRows M(*source, *loop, B);
+            REQUIRE(M.block() == B);
+            CHECK(M.nonzeros() >= A.nonZeros());
+            check_products(M, A, x, b);
+            CHECK(threads.loops == loops + (loop == &threads ? 3 : 0));  // on the threads
+          }
       }
   // Entries that fill too little of their blocks stay in rows: the scattered
   // matrix, and 3 x 3 blocks read as 2 x 2 ones, which they do not align with
@@ -175,27 +190,49 @@ TEST_CASE("products by 2 x 2 and 3 x 3 blocks have the bits of Eigen's, whole or
   CHECK(SparseRows(in_blocks(1000, 1000, 3, false), one_thread(), 4).block() == 1);
 }
 
+// The Laplacian on an N x N grid times a full symmetric positive definite
+// 3 x 3 block: every block whole, as a 3D cloth's velocity system
+Matrix laplacian_in_blocks(int N) {
+  const Matrix L = laplacian(N);
+  const double C[3][3] = {{4.0, 1.0, 0.5}, {1.0, 3.0, 0.2}, {0.5, 0.2, 2.0}};
+  std::vector<Eigen::Triplet<double>> entries;
+  for (Eigen::Index j = 0; j < L.outerSize(); ++j)
+    for (Matrix::InnerIterator it(L, j); it; ++it)
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          entries.emplace_back(static_cast<int>(3 * it.row() + r), static_cast<int>(3 * j + c),
+                               it.value() * C[r][c]);
+  Matrix A(3 * L.rows(), 3 * L.cols());
+  A.setFromTriplets(entries.begin(), entries.end());
+  return A;
+}
+
 TEST_CASE("BiCGSTAB with the multigrid on three threads has the bits of one thread",
           "[unit][linear][multigrid][threads]") {
   // 128^2 unknowns: the fine level's products are above the threshold, on
-  // the threads; the coarser levels' below it
-  const Matrix A = laplacian(128);
-  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 1.0).array().cos();
-  const UnevenThreads threads;
-  std::vector<Eigen::VectorXd> solutions;
-  std::vector<int> iterations;
-  for (const RowLoop* loop : {&one_thread(), static_cast<const RowLoop*>(&threads)}) {
-    const SparseRows A_rows(A, *loop);
-    AlgebraicMultigrid multigrid;
-    REQUIRE(multigrid.setup(A, A_rows));
-    Bicgstab krylov;
-    Eigen::VectorXd x;
-    const Bicgstab::Outcome outcome = krylov.solve(A_rows, multigrid, b, x, 1e-10, 100);
-    REQUIRE(outcome.converged);
-    solutions.push_back(x);
-    iterations.push_back(outcome.iterations);
+  // the threads; the coarser levels' below it.  And by 3 x 3 blocks (64^2
+  // nodes), every level stored by blocks
+  for (const int block : {1, 3}) {
+    INFO("block " << block);
+    const Matrix A = block == 1 ? laplacian(128) : laplacian_in_blocks(64);
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 1.0).array().cos();
+    const UnevenThreads threads;
+    std::vector<Eigen::VectorXd> solutions;
+    std::vector<int> iterations;
+    for (const RowLoop* loop : {&one_thread(), static_cast<const RowLoop*>(&threads)}) {
+      const SparseRows A_rows(A, *loop, block);
+      REQUIRE(A_rows.block() == block);
+      AlgebraicMultigrid multigrid;
+      REQUIRE(multigrid.setup(A, A_rows, block));
+      Bicgstab krylov;
+      Eigen::VectorXd x;
+      const Bicgstab::Outcome outcome = krylov.solve(A_rows, multigrid, b, x, 1e-10, 100);
+      REQUIRE(outcome.converged);
+      solutions.push_back(x);
+      iterations.push_back(outcome.iterations);
+    }
+    CHECK(threads.loops > 0);
+    CHECK(iterations[0] == iterations[1]);
+    CHECK(same_bits(solutions[0], solutions[1]));
   }
-  CHECK(threads.loops > 0);
-  CHECK(iterations[0] == iterations[1]);
-  CHECK(solutions[0] == solutions[1]);
 }

@@ -178,7 +178,8 @@ TEST_CASE(
     "[unit][particles][threads]") {
   // Gravity, then the springs without dampers, then those with: each
   // particle's terms in that order; without gravity the undamped springs
-  // set the forces
+  // set the forces.  Each cloth has a pinned corner: anchored springs with
+  // and without dampers
   for (const bool three_d : {true, false}) {
     INFO((three_d ? "3D, gravity" : "2D, no gravity"));
     const std::string vec = three_d ? ", 0.0]" : "]";
@@ -191,7 +192,7 @@ TEST_CASE(
             "pinned = [[0, 0]]\n"
             "[[cloths]]\nrows = 12\ncolumns = 12\ncorner = [0.0, 1.5" +
             vec + "\nedge_u = [0.3, 0.0" + vec + "\nedge_v = [0.0, 0.3" + vec +
-            "\nmass = 0.01\nstiffness = 1e3\ndamping = 0.0\n",
+            "\nmass = 0.01\nstiffness = 1e3\ndamping = 0.0\npinned = [[0, 0]]\n",
         "two_cloths.toml");
     CHECK(make_particle_system(scene, {.threads = 1})->effects() ==
           (three_d ? std::vector<std::string>{"gravity", "springs", "dampers"}
