@@ -13,7 +13,7 @@ using Matrix = AlgebraicMultigrid::Matrix;
 
 constexpr double strength_threshold = 0.08;  // theta
 constexpr Eigen::Index coarsest_size = 300;
-constexpr Eigen::Index dense_coarsest_limit = 500;  // a larger coarsest level gets Jacobi sweeps
+constexpr Eigen::Index dense_coarsest_limit = 500;  // a larger coarsest level gets smoother sweeps
 constexpr int coarsest_sweeps = 10;
 constexpr std::size_t max_levels = 12;
 constexpr int smoothing_sweeps = 2;
@@ -122,14 +122,80 @@ int aggregate(const Graph& graph, std::vector<int>& of) {
   return count;
 }
 
-// rho(D^-1 A) by 15 power iterations, raised 10% to be on the safe side (a
+// D_B^-1, D_B the block-diagonal part of A (blocks of `block` unknowns; 1:
+// its diagonal), each block's inverse by columns, block after block.  Block
+// Jacobi relaxes a particle's components together, where point Jacobi
+// smooths poorly across them (a slanted spring's k d d^T couples them); it
+// halved the Krylov iterations on the stiff cloths (stiff_scale_benchmark).
+// A block that LU finds singular or ill-conditioned (rcond < 1e-12) keeps its
+// diagonal's inverse (the diagonal is nonzero).
+void block_diagonal_inverse(const Matrix& A, Eigen::Index block, std::vector<double>& inverse) {
+  const Eigen::Index size = block * block;
+  inverse.assign(static_cast<std::size_t>(A.rows() * block), 0.0);
+  for (Eigen::Index j = 0; j < A.outerSize(); ++j)
+    for (Matrix::InnerIterator it(A, j); it; ++it)
+      if (it.row() / block == j / block)
+        inverse[static_cast<std::size_t>(j / block * size + j % block * block + it.row() % block)] =
+            it.value();
+  if (block == 1) {
+    for (double& d : inverse) d = 1.0 / d;
+    return;
+  }
+  Eigen::MatrixXd D(block, block), D_inverse(block, block);
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(block, block);
+  for (auto first = inverse.begin(); first != inverse.end(); first += size) {
+    std::copy(first, first + size, D.data());
+    lu.compute(D);
+    if (lu.isInvertible() && lu.rcond() >= 1e-12) {
+      D_inverse = lu.inverse();
+      // A symmetric block's inverse is made symmetric (LU's is to round-off
+      // only): CG needs a symmetric V-cycle
+      if (D == D.transpose()) D_inverse = 0.5 * (D_inverse + D_inverse.transpose());
+    } else {
+      D_inverse = D.diagonal().cwiseInverse().asDiagonal();
+    }
+    std::copy(D_inverse.data(), D_inverse.data() + size, first);
+  }
+}
+
+// x = W r, or x += W r, W block diagonal (its blocks as above)
+template <int B>
+void block_diagonal_product(const std::vector<double>& W, const Eigen::VectorXd& r,
+                            Eigen::VectorXd& x, bool add, Eigen::Index runtime_block = 0) {
+  const Eigen::Index block = B > 0 ? B : runtime_block;
+  if (!add) x.resize(r.size());
+  for (Eigen::Index first = 0; first < r.size(); first += block) {
+    const double* W_I = W.data() + first * block;
+    for (Eigen::Index a = 0; a < block; ++a) {
+      double sum = 0.0;
+      for (Eigen::Index c = 0; c < block; ++c) sum += W_I[c * block + a] * r[first + c];
+      x[first + a] = add ? x[first + a] + sum : sum;
+    }
+  }
+}
+void block_diagonal_product(Eigen::Index block, const std::vector<double>& W,
+                            const Eigen::VectorXd& r, Eigen::VectorXd& x, bool add) {
+  switch (block) {  // the particles' blocks with the sizes known to the compiler
+    case 1:
+      return block_diagonal_product<1>(W, r, x, add);
+    case 2:
+      return block_diagonal_product<2>(W, r, x, add);
+    case 3:
+      return block_diagonal_product<3>(W, r, x, add);
+    default:
+      return block_diagonal_product<0>(W, r, x, add, block);
+  }
+}
+
+// rho(D_B^-1 A) by 15 power iterations, raised 10% to be on the safe side (a
 // smoother weight above 2 / rho would amplify the stiffest error components)
-double jacobi_radius(const SparseRows& A, const Eigen::VectorXd& diagonal) {
+double jacobi_radius(const SparseRows& A, Eigen::Index block,
+                     const std::vector<double>& D_inverse) {
   Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(A.rows(), 1.0, 2.0), y(A.rows()), Ax(A.rows());
   double rho = 0.0;
   for (int k = 0; k < 15; ++k) {
     A.multiply(x, Ax);
-    y = Ax.cwiseQuotient(diagonal);
+    block_diagonal_product(block, D_inverse, Ax, y, false);
     rho = y.norm() / x.norm();
     x = y / y.norm();
   }
@@ -144,6 +210,7 @@ bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
   assert(fine_rows.rows() == fine.rows() && fine_rows.cols() == fine.cols() &&
          fine_rows.nonzeros() >= fine.nonZeros());
   if (block < 1 || fine.rows() % block != 0) block = 1;
+  block_ = block;
   levels_.clear();
   levels_.reserve(max_levels);  // levels are built in place: no reallocation moves them
   fine_ = &fine_rows;           // referenced, not copied
@@ -162,7 +229,7 @@ bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
     const Eigen::Index coarse = aggregates * block;
     if (coarse == 0 || coarse > 0.8 * static_cast<double>(A.rows())) break;  // coarsening stalled
 
-    // P0: the aggregate indicator; P = (I - omega D^-1 A) P0
+    // P0: the aggregate indicator; P = (I - W A) P0, W = omega D_B^-1 the smoother
     std::vector<Eigen::Triplet<double>> indicator;
     indicator.reserve(static_cast<std::size_t>(A.rows()));
     for (Eigen::Index i = 0; i < A.rows(); ++i)
@@ -172,15 +239,24 @@ bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
     P0.setFromTriplets(indicator.begin(), indicator.end());
     Level& level = levels_.emplace_back();
     if (!finest) level.A.assign(current, loop, block);
-    const double omega = 4.0 / (3.0 * jacobi_radius(finest ? fine_rows : level.A, diagonal));
-    const Eigen::VectorXd weight = omega * diagonal.cwiseInverse();
+    if (!smoother(finest ? fine_rows : level.A, A, level.smoother)) return false;
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(level.smoother.size());
+    for (std::size_t k = 0; k < level.smoother.size(); ++k) {
+      const auto I = static_cast<Eigen::Index>(k) / (block * block),
+                 column = static_cast<Eigen::Index>(k) / block % block,
+                 row = static_cast<Eigen::Index>(k) % block;
+      entries.emplace_back(static_cast<int>(I * block + row), static_cast<int>(I * block + column),
+                           level.smoother[k]);
+    }
+    Matrix W(A.rows(), A.rows());
+    W.setFromTriplets(entries.begin(), entries.end());
     Matrix AP0 = A * P0;
-    Matrix P = P0 - weight.asDiagonal() * AP0;
+    Matrix P = P0 - W * AP0;
     P.prune(0.0);
     const Matrix R = P.transpose();
     level.P.assign(P, loop, block);
     level.R.assign(R, loop, block);
-    level.smoother_weight = weight;
     Matrix coarse_A = R * (A * P);
     coarse_A.prune(0.0);
     if (!finest) {  // the finest level works on the caller's b and x
@@ -207,12 +283,20 @@ bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
                                                          pivots.maxCoeff();
   }
   // Coarsening stalled on a large matrix (weak couplings everywhere): the
-  // diagonal dominates, so Jacobi sweeps stand in for the coarse solve
+  // diagonal dominates, so smoother sweeps stand in for the coarse solve
   const Eigen::VectorXd diagonal = A.diagonal();
   if (!(diagonal.array().abs() > 0.0).all() || !diagonal.allFinite()) return false;
   coarsest_A_.assign(A, loop, block);
-  coarsest_weight_ = (4.0 / (3.0 * jacobi_radius(coarsest_A_, diagonal))) * diagonal.cwiseInverse();
-  return coarsest_weight_.allFinite();
+  return smoother(coarsest_A_, A, coarsest_smoother_);
+}
+
+bool AlgebraicMultigrid::smoother(const SparseRows& A_rows, const Matrix& A,
+                                  std::vector<double>& W) const {
+  block_diagonal_inverse(A, block_, W);
+  const double omega = 4.0 / (3.0 * jacobi_radius(A_rows, block_, W));
+  if (!std::isfinite(omega) || !(omega > 0.0)) return false;
+  for (double& w : W) w *= omega;
+  return std::all_of(W.begin(), W.end(), [](double w) { return std::isfinite(w); });
 }
 
 void AlgebraicMultigrid::cycle(std::size_t l, const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
@@ -221,10 +305,10 @@ void AlgebraicMultigrid::cycle(std::size_t l, const Eigen::VectorXd& b, Eigen::V
       x = coarsest_.solve(b);
       return;
     }
-    x = coarsest_weight_.cwiseProduct(b);
+    block_diagonal_product(block_, coarsest_smoother_, b, x, false);
     for (int sweep = 1; sweep < coarsest_sweeps; ++sweep) {
       coarsest_A_.residual(b, x, coarsest_residual_);
-      x += coarsest_weight_.cwiseProduct(coarsest_residual_);
+      block_diagonal_product(block_, coarsest_smoother_, coarsest_residual_, x, true);
     }
     return;
   }
@@ -232,10 +316,10 @@ void AlgebraicMultigrid::cycle(std::size_t l, const Eigen::VectorXd& b, Eigen::V
   const SparseRows& A = l == 0 ? *fine_ : level.A;
   Eigen::VectorXd& residual = level.residual;
   // Pre-smoothing from x = 0: the first sweep is x = W b
-  x = level.smoother_weight.cwiseProduct(b);
+  block_diagonal_product(block_, level.smoother, b, x, false);
   for (int sweep = 1; sweep < smoothing_sweeps; ++sweep) {
     A.residual(b, x, residual);
-    x += level.smoother_weight.cwiseProduct(residual);
+    block_diagonal_product(block_, level.smoother, residual, x, true);
   }
   // Coarse correction: x += P A_c^{-1} R (b - A x)
   A.residual(b, x, residual);
@@ -248,7 +332,7 @@ void AlgebraicMultigrid::cycle(std::size_t l, const Eigen::VectorXd& b, Eigen::V
   // Post-smoothing
   for (int sweep = 0; sweep < smoothing_sweeps; ++sweep) {
     A.residual(b, x, residual);
-    x += level.smoother_weight.cwiseProduct(residual);
+    block_diagonal_product(block_, level.smoother, residual, x, true);
   }
 }
 

@@ -12,14 +12,17 @@
 //                join a neighbouring aggregate; leftovers aggregate among
 //                themselves); a node with no strong neighbour is left to the
 //                smoother;
-//   prolongation P = (I - omega D^-1 A) P0, P0 the 0/1 aggregate indicator
-//                (per component of a block), omega = 4 / (3 rho), rho the
-//                spectral radius of D^-1 A by power iteration;
+//   smoother:    block Jacobi, W = omega D_B^-1, D_B the diagonal blocks of
+//                A (a node's block x block unknowns: its components
+//                relaxed together), omega = 4 / (3 rho), rho the spectral
+//                radius of D_B^-1 A by power iteration;
+//   prolongation P = (I - W A) P0, P0 the 0/1 aggregate indicator (per
+//                component of a block);
 //   coarse matrix A_c = P^T A P (Galerkin), until 300 unknowns or coarsening
-//                stalls; the coarsest is solved by dense LU (by Jacobi
+//                stalls; the coarsest is solved by dense LU (by smoother
 //                sweeps if coarsening stalled above 500 unknowns).
-// Apply: one V-cycle from x = 0 with two damped-Jacobi sweeps
-// (weight 4 / (3 rho)) before and after the coarse correction.  The V-cycle is
+// Apply: one V-cycle from x = 0 with two smoother sweeps, x += W (b - A x),
+// before and after the coarse correction.  The V-cycle is
 // a fixed linear operator, as BiCGSTAB (bicgstab.hpp) requires of a preconditioner.
 // Its products with A, P and R are taken by rows (sparse_rows.hpp), on the
 // threads of the fine matrix's loop where they are large.
@@ -62,19 +65,22 @@ class AlgebraicMultigrid final : public Preconditioner {
   struct Level {
     SparseRows A;                            // of the coarse levels; the finest is *fine_
     SparseRows P, R;                         // R = P^T
-    Eigen::VectorXd smoother_weight;         // omega / a_ii
+    std::vector<double> smoother;            // W = omega D_B^-1, its blocks by columns
     mutable Eigen::VectorXd x, b, residual;  // V-cycle work, sized once (x, b: coarse levels)
   };
   void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+  // W = omega D_B^-1 of A (A_rows: A by rows, for rho); false if not finite
+  bool smoother(const SparseRows& A_rows, const Matrix& A, std::vector<double>& W) const;
 
   const SparseRows* fine_ = nullptr;
+  Eigen::Index block_ = 1;     // of every level: a coarse node holds one aggregate's components
   std::vector<Level> levels_;  // fine to coarse, without the coarsest
   // The coarsest level: dense LU up to 500 unknowns, else (coarsening
-  // stalled) 10 damped-Jacobi sweeps
+  // stalled) 10 smoother sweeps
   bool coarsest_exact_ = true;
   Eigen::PartialPivLU<Eigen::MatrixXd> coarsest_;
   SparseRows coarsest_A_;
-  Eigen::VectorXd coarsest_weight_;
+  std::vector<double> coarsest_smoother_;
   mutable Eigen::VectorXd coarsest_b_, coarsest_x_, coarsest_residual_;
   double operator_complexity_ = 1.0;
 };

@@ -35,16 +35,17 @@
 // iteration count nearly flat as scenes grow.  Compressed springs make S
 // indefinite (transverse stiffness k (1 - l/L) < 0), and there BiCGSTAB may
 // need many more iterations: a solve that has not converged after 100 (with
-// Jacobi: 500; CG twice as many, each half the work) falls back to the sparse LU (or Cholesky, as above) of the
-// same system, which the next 8 factorizations keep before the Krylov solver
-// is tried again.  The definite form's velocity system (setting jacobian =
-// definite), where it is symmetric (equal masses), is symmetric positive
-// definite: the sparse kind factors it by Cholesky, and the iterative kind
-// solves it by CG (conjugate_gradient.hpp) with the same multigrid, whose
-// V-cycle is symmetric (R = P^T, as many Jacobi sweeps after as before).
-// The Krylov solvers' and the V-cycle's matrix products run by rows on the
-// system's threads (OdeSystem::for_each_range, sparse_rows.hpp), each row
-// summed in one thread's order: any thread count gives the same bits.
+// Jacobi: 500; CG twice as many, each half the work) falls back to the
+// sparse LU (or Cholesky, as above) of the same system, which the next 8
+// factorizations keep before the Krylov solver is tried again.  The definite
+// form's velocity system (setting jacobian = definite), where it is symmetric
+// (equal masses), is symmetric positive definite: the sparse kind factors it
+// by Cholesky, and the iterative kind solves it by CG (conjugate_gradient.hpp)
+// with the same multigrid, whose V-cycle is symmetric (R = P^T, as many
+// block-Jacobi sweeps after as before, each symmetric block's inverse made
+// symmetric).  The Krylov solvers' and the V-cycle's matrix products run by
+// rows on the system's threads (OdeSystem::for_each_range, sparse_rows.hpp),
+// each row summed in one thread's order: any thread count gives the same bits.
 
 #include <memory>
 #include <span>

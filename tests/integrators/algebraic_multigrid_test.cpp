@@ -26,6 +26,29 @@ double contraction(const Matrix& A, const AlgebraicMultigrid& multigrid) {
   return std::pow((b - A * x).norm() / start, 1.0 / 10.0);
 }
 
+// L (x) I_2 plus the given entries: two copies of L interleaved as 2-blocks
+// (u_0, w_0, u_1, w_1, ...)
+Matrix two_copies(const Matrix& L, std::vector<Eigen::Triplet<double>> entries = {}) {
+  for (Eigen::Index j = 0; j < L.outerSize(); ++j)
+    for (Matrix::InnerIterator it(L, j); it; ++it)
+      for (int component = 0; component < 2; ++component)
+        entries.emplace_back(static_cast<int>(2 * it.row() + component),
+                             static_cast<int>(2 * j + component), it.value());
+  Matrix A(2 * L.rows(), 2 * L.cols());
+  A.setFromTriplets(entries.begin(), entries.end());
+  return A;
+}
+
+// |(u, V w) - (V u, w)| / (|u| |w|) for two fixed vectors: 0 for a symmetric V
+double asymmetry(const AlgebraicMultigrid& V, Eigen::Index n) {
+  const Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0).array().sin();
+  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(n, 0.0, 7.0).array().cos();
+  Eigen::VectorXd Vu, Vw;
+  V.apply(u, Vu);
+  V.apply(w, Vw);
+  return std::abs(u.dot(Vw) - Vu.dot(w)) / (u.norm() * w.norm());
+}
+
 }  // namespace
 
 TEST_CASE("a multigrid V-cycle contracts the error by less than half at every grid size",
@@ -81,7 +104,7 @@ TEST_CASE("BiCGSTAB's iterations stay flat with the multigrid and grow with N un
 TEST_CASE("the multigrid V-cycle is symmetric, and CG with it solves the Laplacian in flat counts",
           "[numeric][linear][multigrid]") {
   // CG needs a symmetric positive definite preconditioner: with R = P^T, an
-  // exact coarsest solve and as many damped Jacobi sweeps after the coarse
+  // exact coarsest solve and as many (block) Jacobi sweeps after the coarse
   // correction as before, the V-cycle V is symmetric, (u, V w) = (V u, w) to
   // round-off (|V| ~ 1 on the Laplacian, so 1e-12 of |u| |w| is far above
   // the sums' error and far below any asymmetry of the cycle's parts)
@@ -94,12 +117,10 @@ TEST_CASE("the multigrid V-cycle is symmetric, and CG with it solves the Laplaci
     JacobiPreconditioner jacobi;
     REQUIRE(multigrid.setup(A, A_rows));
     REQUIRE(jacobi.setup(A));
+    CHECK(asymmetry(multigrid, A.rows()) <= 1e-12);
     const Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0).array().sin();
-    const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(A.rows(), 0.0, 7.0).array().cos();
-    Eigen::VectorXd Vu, Vw;
+    Eigen::VectorXd Vu;
     multigrid.apply(u, Vu);
-    multigrid.apply(w, Vw);
-    CHECK(std::abs(u.dot(Vw) - Vu.dot(w)) <= 1e-12 * u.norm() * w.norm());
     CHECK(u.dot(Vu) > 0.0);
     const Eigen::VectorXd b = Eigen::VectorXd::Ones(A.rows());
     for (const Preconditioner* K : {static_cast<const Preconditioner*>(&multigrid),
@@ -170,15 +191,7 @@ TEST_CASE("blocks of unknowns are aggregated together", "[numeric][linear][multi
   // Two uncoupled copies of the Laplacian interleaved as 2-blocks (u_0, w_0,
   // u_1, w_1, ...): aggregating by block keeps both components on every
   // coarse level, so the cycle contracts as well as on one Laplacian
-  const Matrix L = laplacian(48);
-  std::vector<Eigen::Triplet<double>> entries;
-  for (Eigen::Index j = 0; j < L.outerSize(); ++j)
-    for (Matrix::InnerIterator it(L, j); it; ++it)
-      for (int component = 0; component < 2; ++component)
-        entries.emplace_back(static_cast<int>(2 * it.row() + component),
-                             static_cast<int>(2 * j + component), it.value());
-  Matrix A(2 * L.rows(), 2 * L.cols());
-  A.setFromTriplets(entries.begin(), entries.end());
+  const Matrix A = two_copies(laplacian(48));
   const SparseRows A_rows(A);
   AlgebraicMultigrid multigrid;
   REQUIRE(multigrid.setup(A, A_rows, 2));
@@ -191,4 +204,58 @@ TEST_CASE("the multigrid refuses a matrix with a zero diagonal entry", "[linear]
   const SparseRows A_rows(A);
   AlgebraicMultigrid multigrid;
   CHECK_FALSE(multigrid.setup(A, A_rows));
+}
+
+TEST_CASE("the smoother relaxes a block's strongly coupled components together",
+          "[numeric][linear][multigrid]") {
+  // A = L (x) I_2 + I (x) C, C = 100 [1, -0.99; -0.99, 1]: each node's two
+  // components are coupled far more strongly than the nodes are (C's
+  // eigenvalues 1 on (1, 1) and 199 on (1, -1), against L's 0 to 8).  Point
+  // Jacobi divides by the diagonal 104 and damps the (1, 1) components of
+  // rough errors by only 1 - omega 9 / 104 ~ 0.94 a sweep; block Jacobi
+  // divides by the block 4 I + C, which holds the coupling, and the cycle
+  // contracts as on the Laplacian alone
+  const Matrix L = laplacian(48);
+  std::vector<Eigen::Triplet<double>> coupling;
+  for (int node = 0; node < L.rows(); ++node)
+    for (int a = 0; a < 2; ++a)
+      for (int c = 0; c < 2; ++c)
+        coupling.emplace_back(2 * node + a, 2 * node + c, a == c ? 100.0 : -99.0);
+  const Matrix A = two_copies(L, coupling);
+  const SparseRows A_rows(A);
+  AlgebraicMultigrid multigrid;
+  REQUIRE(multigrid.setup(A, A_rows, 2));
+  CHECK(contraction(A, multigrid) < 0.5);
+  // The V-cycle stays symmetric with the blocks' inverses (CG's requirement)
+  CHECK(asymmetry(multigrid, A.rows()) <= 1e-12);
+}
+
+TEST_CASE("a singular diagonal block keeps its diagonal's inverse in the smoother",
+          "[linear][multigrid]") {
+  // Two Laplacian copies as 2-blocks, with a coupling 4 between the
+  // components of every 97th node: there the diagonal block is [4 4; 4 4],
+  // singular, while A is not (the coupling moves a few eigenvalues by +-4).
+  // That block has no inverse (LU's would be undefined); the smoother takes
+  // 1 / a_ii there, and the multigrid still preconditions BiCGSTAB to
+  // convergence
+  const Matrix L = laplacian(32);
+  std::vector<Eigen::Triplet<double>> coupling;
+  for (int node = 0; node < L.rows(); node += 97) {
+    REQUIRE(L.coeff(node, node) == 4.0);
+    coupling.emplace_back(2 * node, 2 * node + 1, 4.0);
+    coupling.emplace_back(2 * node + 1, 2 * node, 4.0);
+  }
+  const Matrix A = two_copies(L, coupling);
+  const SparseRows A_rows(A);
+  AlgebraicMultigrid multigrid;
+  REQUIRE(multigrid.setup(A, A_rows, 2));
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 1.0);
+  Eigen::VectorXd x;
+  multigrid.apply(b, x);
+  CHECK(x.allFinite());
+  Bicgstab krylov;
+  const Bicgstab::Outcome outcome = krylov.solve(A_rows, multigrid, b, x, 1e-10, 1000);
+  INFO("BiCGSTAB iterations " << outcome.iterations);
+  CHECK(outcome.converged);
+  CHECK((A * x - b).norm() <= 1e-10 * b.norm());
 }
