@@ -12,6 +12,7 @@ add_library(stepwise_own_methods
   rk4.cpp
   verlet.cpp
   dopri5.cpp
+  linear/block_rows.cpp
   linear/sparse_rows.cpp
   linear/bicgstab.cpp
   linear/conjugate_gradient.cpp

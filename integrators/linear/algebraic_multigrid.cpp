@@ -23,40 +23,38 @@ struct Graph {
   std::vector<int> start, neighbour;
 };
 
-Graph strength_graph(const Matrix& A, Eigen::Index block) {
-  // Node I holds the unknowns [block I, block (I + 1)); |A_IJ|_F^2 is summed
-  // block column by block column, each column's entries in increasing row
-  const auto nodes = static_cast<std::size_t>(A.rows() / block);
-  std::vector<double> diagonal(nodes, 0.0), square(nodes, 0.0);
-  for (Eigen::Index j = 0; j < A.outerSize(); ++j)
-    for (Matrix::InnerIterator it(A, j); it; ++it)
-      if (it.row() / block == j / block)
-        diagonal[static_cast<std::size_t>(j / block)] += it.value() * it.value();
-  for (double& d : diagonal) d = std::sqrt(d);  // |A_II|_F
-  // Strong pairs (I, J) of each block column J, both ways round
-  std::vector<int> seen(nodes, -1), touched;
+// The Frobenius norm of a block
+double norm(const BlockRows& A, int k) {
+  const double* a = A.at(k);
+  double square = 0.0;
+  for (Eigen::Index e = 0; e < A.block * A.block; ++e) square += a[e] * a[e];
+  return std::sqrt(square);
+}
+
+// Where block row I's diagonal block is, or -1
+int diagonal_block(const BlockRows& A, Eigen::Index I) {
+  const int* first = A.column.data() + A.start[I];
+  const int* last = A.column.data() + A.start[I + 1];
+  const int* at = std::lower_bound(first, last, static_cast<int>(I));
+  return at != last && *at == I ? static_cast<int>(at - A.column.data()) : -1;
+}
+
+Graph strength_graph(const BlockRows& A) {
+  // Node I holds the unknowns [B I, B (I + 1)): I ~ J when
+  // |A_IJ|_F >= theta sqrt(|A_II|_F |A_JJ|_F), either way round
+  const auto nodes = static_cast<std::size_t>(A.block_rows);
+  std::vector<double> diagonal(nodes, 0.0);
+  for (std::size_t I = 0; I < nodes; ++I)
+    if (const int k = diagonal_block(A, static_cast<Eigen::Index>(I)); k >= 0)
+      diagonal[I] = norm(A, k);
   std::vector<std::pair<int, int>> edges;
-  for (Eigen::Index first = 0; first < A.outerSize(); first += block) {
-    const auto J = static_cast<int>(first / block);
-    touched.clear();
-    for (Eigen::Index j = first; j < first + block; ++j)
-      for (Matrix::InnerIterator it(A, j); it; ++it) {
-        const auto I = static_cast<std::size_t>(it.row() / block);
-        if (seen[I] != J) {
-          seen[I] = J;
-          square[I] = 0.0;
-          touched.push_back(static_cast<int>(I));
-        }
-        square[I] += it.value() * it.value();
+  for (std::size_t I = 0; I < nodes; ++I)
+    for (int k = A.start[I]; k < A.start[I + 1]; ++k)
+      if (const auto J = static_cast<std::size_t>(A.column[k]);
+          J != I && norm(A, k) >= strength_threshold * std::sqrt(diagonal[I] * diagonal[J])) {
+        edges.emplace_back(static_cast<int>(I), static_cast<int>(J));
+        edges.emplace_back(static_cast<int>(J), static_cast<int>(I));
       }
-    for (const int I : touched)
-      if (I != J && std::sqrt(square[static_cast<std::size_t>(I)]) >=
-                        strength_threshold * std::sqrt(diagonal[static_cast<std::size_t>(I)] *
-                                                       diagonal[static_cast<std::size_t>(J)])) {
-        edges.emplace_back(I, J);
-        edges.emplace_back(J, I);
-      }
-  }
   // Adjacency lists by counting, each sorted and without repeats
   Graph graph;
   graph.start.assign(nodes + 1, 0);
@@ -122,31 +120,26 @@ int aggregate(const Graph& graph, std::vector<int>& of) {
   return count;
 }
 
-// D_B^-1, D_B the block-diagonal part of A (blocks of `block` unknowns; 1:
+// D_B^-1, D_B the block-diagonal part of A (a node's B x B block; B = 1:
 // its diagonal), each block's inverse by columns, block after block.  Block
 // Jacobi relaxes a particle's components together, where point Jacobi
 // smooths poorly across them (a slanted spring's k d d^T couples them); it
 // halved the Krylov iterations on the stiff cloths (stiff_scale_benchmark).
 // A block that LU finds singular or ill-conditioned (rcond < 1e-12) keeps its
-// diagonal's inverse (the diagonal is nonzero).
-void block_diagonal_inverse(const Matrix& A, Eigen::Index block, std::vector<double>& inverse) {
-  const Eigen::Index size = block * block;
-  inverse.assign(static_cast<std::size_t>(A.rows() * block), 0.0);
-  for (Eigen::Index j = 0; j < A.outerSize(); ++j)
-    for (Matrix::InnerIterator it(A, j); it; ++it)
-      if (it.row() / block == j / block)
-        inverse[static_cast<std::size_t>(j / block * size + j % block * block + it.row() % block)] =
-            it.value();
-  if (block == 1) {
-    for (double& d : inverse) d = 1.0 / d;
-    return;
-  }
-  Eigen::MatrixXd D(block, block), D_inverse(block, block);
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(block, block);
-  for (auto first = inverse.begin(); first != inverse.end(); first += size) {
-    std::copy(first, first + size, D.data());
-    lu.compute(D);
-    if (lu.isInvertible() && lu.rcond() >= 1e-12) {
+// diagonal's inverse.  False if a diagonal entry is zero or not finite.
+bool block_diagonal_inverse(const BlockRows& A, std::vector<double>& inverse) {
+  const Eigen::Index B = A.block, area = B * B;
+  inverse.resize(static_cast<std::size_t>(A.block_rows * area));
+  Eigen::MatrixXd D(B, B), D_inverse(B, B);
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(B, B);
+  for (Eigen::Index I = 0; I < A.block_rows; ++I) {
+    const int k = diagonal_block(A, I);
+    if (k < 0) return false;
+    D = Eigen::Map<const Eigen::MatrixXd>(A.at(k), B, B);
+    if (!D.diagonal().allFinite() || !(D.diagonal().array() != 0.0).all()) return false;
+    if (B == 1) {
+      D_inverse(0, 0) = 1.0 / D(0, 0);
+    } else if (lu.compute(D); lu.isInvertible() && lu.rcond() >= 1e-12) {
       D_inverse = lu.inverse();
       // A symmetric block's inverse is made symmetric (LU's is to round-off
       // only): CG needs a symmetric V-cycle
@@ -154,8 +147,9 @@ void block_diagonal_inverse(const Matrix& A, Eigen::Index block, std::vector<dou
     } else {
       D_inverse = D.diagonal().cwiseInverse().asDiagonal();
     }
-    std::copy(D_inverse.data(), D_inverse.data() + size, first);
+    std::copy_n(D_inverse.data(), area, inverse.data() + I * area);
   }
+  return true;
 }
 
 // x = W r, or x += W r, W block diagonal (its blocks as above)
@@ -202,97 +196,129 @@ double jacobi_radius(const SparseRows& A, Eigen::Index block,
   return 1.1 * rho;
 }
 
+// P = (I - W A) P0, P0 the aggregate indicator (block (I, of[I]) = I_B for
+// an aggregated node I), W = omega D_B^-1 the smoother: block row I is
+// P0's minus W_I sum_{J in row I, of[J] = a} A_IJ at each aggregate a, the
+// sums in increasing J.  Blocks that come out all zero are dropped.
+void prolongation(const BlockRows& A, const std::vector<int>& of, Eigen::Index aggregates,
+                  const std::vector<double>& W, BlockRows& P, BlockProductWork& work) {
+  const Eigen::Index B = A.block, area = B * B;
+  P.block = B;
+  P.block_rows = A.block_rows;
+  P.block_cols = aggregates;
+  P.start.resize(static_cast<std::size_t>(A.block_rows) + 1);
+  P.start[0] = 0;
+  P.column.clear();
+  P.value.clear();
+  work.place.assign(static_cast<std::size_t>(aggregates), -1);
+  Eigen::MatrixXd block(B, B);
+  for (Eigen::Index I = 0; I < A.block_rows; ++I) {
+    work.columns.clear();
+    for (int k = A.start[I]; k < A.start[I + 1]; ++k) {
+      const int a = of[static_cast<std::size_t>(A.column[k])];
+      if (a < 0) continue;
+      int& place = work.place[static_cast<std::size_t>(a)];
+      if (place < 0) {
+        place = static_cast<int>(work.columns.size());
+        work.columns.push_back(a);
+        work.sum.resize(work.columns.size() * static_cast<std::size_t>(area));
+        std::fill_n(work.sum.end() - area, area, 0.0);
+      }
+      double* sum = work.sum.data() + area * place;
+      const double* A_IJ = A.at(k);
+      for (Eigen::Index e = 0; e < area; ++e) sum[e] += A_IJ[e];
+    }
+    std::sort(work.columns.begin(), work.columns.end());
+    const Eigen::Map<const Eigen::MatrixXd> W_I(W.data() + I * area, B, B);
+    for (const int a : work.columns) {
+      int& place = work.place[static_cast<std::size_t>(a)];
+      block.noalias() =
+          -W_I * Eigen::Map<const Eigen::MatrixXd>(work.sum.data() + area * place, B, B);
+      place = -1;
+      if (a == of[static_cast<std::size_t>(I)]) block.diagonal().array() += 1.0;
+      if ((block.array() == 0.0).all()) continue;
+      P.column.push_back(a);
+      P.value.insert(P.value.end(), block.data(), block.data() + area);
+    }
+    P.start[static_cast<std::size_t>(I) + 1] = static_cast<int>(P.column.size());
+  }
+}
+
 }  // namespace
 
 bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
                                Eigen::Index block) {
-  // (by blocks, fine_rows holds the blocks' missing entries too)
-  assert(fine_rows.rows() == fine.rows() && fine_rows.cols() == fine.cols() &&
-         fine_rows.nonzeros() >= fine.nonZeros());
-  if (block < 1 || fine.rows() % block != 0) block = 1;
+  assert(fine_rows.rows() == fine.rows() && fine_rows.cols() == fine.cols());
+  if (block < 1 || block > 3 || fine.rows() % block != 0) block = 1;
   block_ = block;
-  levels_.clear();
-  levels_.reserve(max_levels);  // levels are built in place: no reallocation moves them
-  fine_ = &fine_rows;           // referenced, not copied
+  fine_ = &fine_rows;  // referenced, not copied
   const RowLoop& loop = fine_rows.loop();
-  Matrix current;  // the coarse matrix of the level being built, below the fine one
-  const double fine_nonzeros = static_cast<double>(std::max<Eigen::Index>(fine.nonZeros(), 1));
-  double nonzeros = 0.0;
-  while (true) {
-    const bool finest = levels_.empty();
-    const Matrix& A = finest ? fine : current;
-    if (A.rows() <= coarsest_size || levels_.size() + 1 >= max_levels) break;
-    const Eigen::VectorXd diagonal = A.diagonal();
-    if (!(diagonal.array().abs() > 0.0).all() || !diagonal.allFinite()) return false;
-    std::vector<int> of;
-    const int aggregates = aggregate(strength_graph(A, block), of);
-    const Eigen::Index coarse = aggregates * block;
-    if (coarse == 0 || coarse > 0.8 * static_cast<double>(A.rows())) break;  // coarsening stalled
-
-    // P0: the aggregate indicator; P = (I - W A) P0, W = omega D_B^-1 the smoother
-    std::vector<Eigen::Triplet<double>> indicator;
-    indicator.reserve(static_cast<std::size_t>(A.rows()));
-    for (Eigen::Index i = 0; i < A.rows(); ++i)
-      if (const int a = of[static_cast<std::size_t>(i / block)]; a >= 0)
-        indicator.emplace_back(static_cast<int>(i), static_cast<int>(a * block + i % block), 1.0);
-    Matrix P0(A.rows(), coarse);
-    P0.setFromTriplets(indicator.begin(), indicator.end());
-    Level& level = levels_.emplace_back();
-    if (!finest) level.A.assign(current, loop, block);
-    if (!smoother(finest ? fine_rows : level.A, A, level.smoother)) return false;
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(level.smoother.size());
-    for (std::size_t k = 0; k < level.smoother.size(); ++k) {
-      const auto I = static_cast<Eigen::Index>(k) / (block * block),
-                 column = static_cast<Eigen::Index>(k) / block % block,
-                 row = static_cast<Eigen::Index>(k) % block;
-      entries.emplace_back(static_cast<int>(I * block + row), static_cast<int>(I * block + column),
-                           level.smoother[k]);
-    }
-    Matrix W(A.rows(), A.rows());
-    W.setFromTriplets(entries.begin(), entries.end());
-    Matrix AP0 = A * P0;
-    Matrix P = P0 - W * AP0;
-    P.prune(0.0);
-    const Matrix R = P.transpose();
-    level.P.assign(P, loop, block);
-    level.R.assign(R, loop, block);
-    Matrix coarse_A = R * (A * P);
-    coarse_A.prune(0.0);
-    if (!finest) {  // the finest level works on the caller's b and x
-      level.x.resize(A.rows());
-      level.b.resize(A.rows());
-    }
-    level.residual.resize(A.rows());
-    nonzeros += static_cast<double>(A.nonZeros());
-    current.swap(coarse_A);  // A refers to current: its last use (Eigen's swap copies nothing)
+  // The fine matrix by blocks: fine_rows's own storage when it keeps them
+  const BlockRows* A = &fine_rows.blocks();
+  if (A->block != block) {
+    to_block_rows(fine, block, fine_blocks_, block_work_);
+    A = &fine_blocks_;
   }
-  const Matrix& A = levels_.empty() ? fine : current;
-  nonzeros += static_cast<double>(A.nonZeros());
-  operator_complexity_ = nonzeros / fine_nonzeros;
-  coarsest_b_.resize(A.rows());
-  coarsest_x_.resize(A.rows());
-  coarsest_residual_.resize(A.rows());
-  coarsest_exact_ = A.rows() <= dense_coarsest_limit;
+  const double fine_entries = static_cast<double>(std::max<std::size_t>(A->value.size(), 1));
+  double entries = 0.0;
+  levels_.reserve(max_levels);  // A may point into a level: no reallocation moves them
+  std::size_t used = 0;         // levels_ keeps its levels' arrays from the last setup
+  while (true) {
+    const bool finest = used == 0;
+    if (A->rows() <= coarsest_size || used + 1 >= max_levels) break;
+    const int aggregates = aggregate(strength_graph(*A), aggregate_of_);
+    if (aggregates == 0 || aggregates * block > 0.8 * static_cast<double>(A->rows()))
+      break;  // coarsening stalled
+    if (used == levels_.size()) levels_.emplace_back();
+    Level& level = levels_[used++];
+    if (!finest) {  // the coarse matrix built below the level above
+      level.A.assign(coarse_, loop);
+      A = &level.A.blocks();
+    }
+    if (!smoother(finest ? fine_rows : level.A, *A, level.smoother)) return false;
+    prolongation(*A, aggregate_of_, aggregates, level.smoother, P_, product_work_);
+    transpose(P_, R_);
+    // A_c = R (A P), Galerkin
+    multiply(*A, P_, AP_, product_work_);
+    multiply(R_, AP_, coarse_, product_work_);
+    level.P.assign(P_, loop);
+    level.R.assign(R_, loop);
+    if (!finest) {  // the finest level works on the caller's b and x
+      level.x.resize(A->rows());
+      level.b.resize(A->rows());
+    }
+    level.residual.resize(A->rows());
+    entries += static_cast<double>(A->value.size());
+    A = &coarse_;
+  }
+  levels_.resize(used);
+  entries += static_cast<double>(A->value.size());
+  operator_complexity_ = entries / fine_entries;
+  const Eigen::Index n = A->rows();
+  coarsest_b_.resize(n);
+  coarsest_x_.resize(n);
+  coarsest_residual_.resize(n);
+  coarsest_exact_ = n <= dense_coarsest_limit;
   if (coarsest_exact_) {
-    coarsest_.compute(Eigen::MatrixXd(A));
+    const Eigen::MatrixXd dense = to_dense(*A);
+    if (!dense.allFinite()) return false;
+    coarsest_.compute(dense);
     // PartialPivLU does not stop on a zero pivot: test the pivots' spread
     const Eigen::VectorXd pivots = coarsest_.matrixLU().diagonal().cwiseAbs();
-    return pivots.allFinite() && pivots.minCoeff() > static_cast<double>(A.rows()) *
+    return pivots.allFinite() && pivots.minCoeff() > static_cast<double>(n) *
                                                          std::numeric_limits<double>::epsilon() *
                                                          pivots.maxCoeff();
   }
   // Coarsening stalled on a large matrix (weak couplings everywhere): the
   // diagonal dominates, so smoother sweeps stand in for the coarse solve
-  const Eigen::VectorXd diagonal = A.diagonal();
-  if (!(diagonal.array().abs() > 0.0).all() || !diagonal.allFinite()) return false;
-  coarsest_A_.assign(A, loop, block);
-  return smoother(coarsest_A_, A, coarsest_smoother_);
+  if (A != &coarse_) coarse_ = *A;  // the fine matrix itself: copied
+  coarsest_A_.assign(coarse_, loop);
+  return smoother(coarsest_A_, coarsest_A_.blocks(), coarsest_smoother_);
 }
 
-bool AlgebraicMultigrid::smoother(const SparseRows& A_rows, const Matrix& A,
+bool AlgebraicMultigrid::smoother(const SparseRows& A_rows, const BlockRows& A,
                                   std::vector<double>& W) const {
-  block_diagonal_inverse(A, block_, W);
+  if (!block_diagonal_inverse(A, W)) return false;
   const double omega = 4.0 / (3.0 * jacobi_radius(A_rows, block_, W));
   if (!std::isfinite(omega) || !(omega > 0.0)) return false;
   for (double& w : W) w *= omega;

@@ -69,8 +69,9 @@ class AlgebraicMultigrid final : public Preconditioner {
     mutable Eigen::VectorXd x, b, residual;  // V-cycle work, sized once (x, b: coarse levels)
   };
   void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
-  // W = omega D_B^-1 of A (A_rows: A by rows, for rho); false if not finite
-  bool smoother(const SparseRows& A_rows, const Matrix& A, std::vector<double>& W) const;
+  // W = omega D_B^-1 of A by blocks (A_rows: A as the V-cycle multiplies
+  // it, for rho); false if a diagonal entry is zero or W is not finite
+  bool smoother(const SparseRows& A_rows, const BlockRows& A, std::vector<double>& W) const;
 
   const SparseRows* fine_ = nullptr;
   Eigen::Index block_ = 1;     // of every level: a coarse node holds one aggregate's components
@@ -82,6 +83,12 @@ class AlgebraicMultigrid final : public Preconditioner {
   SparseRows coarsest_A_;
   std::vector<double> coarsest_smoother_;
   mutable Eigen::VectorXd coarsest_b_, coarsest_x_, coarsest_residual_;
+  // Setup's work, kept for the next setup: the fine matrix by blocks (when
+  // its SparseRows keeps rows), the coarse matrix, P, R and A P being built
+  BlockRows fine_blocks_, coarse_, P_, R_, AP_;
+  BlockRowsWork block_work_;
+  BlockProductWork product_work_;
+  std::vector<int> aggregate_of_;
   double operator_complexity_ = 1.0;
 };
 

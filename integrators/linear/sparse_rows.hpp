@@ -28,6 +28,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "block_rows.hpp"
 #include "row_loop.hpp"
 
 namespace stepwise {
@@ -51,12 +52,18 @@ class SparseRows {
   void assign(const Eigen::SparseMatrix<double>& A, const RowLoop& loop = one_thread(),
               Eigen::Index block = 1);
   void assign(const Eigen::SparseMatrix<double>&, RowLoop&&, Eigen::Index = 1) = delete;
+  // A's arrays taken as they are (A.block 1, 2 or 3), by swapping: A gets
+  // this one's old arrays back, to be reused
+  void assign(BlockRows& A, const RowLoop& loop = one_thread());
+  void assign(BlockRows&, RowLoop&&) = delete;
 
-  Eigen::Index rows() const { return rows_; }
-  Eigen::Index cols() const { return cols_; }
-  Eigen::Index nonzeros() const { return static_cast<Eigen::Index>(value_.size()); }
+  Eigen::Index rows() const { return m_.rows(); }
+  Eigen::Index cols() const { return m_.cols(); }
+  Eigen::Index nonzeros() const { return static_cast<Eigen::Index>(m_.value.size()); }
   // 1 when stored by rows, else the size of the blocks it is stored by
-  Eigen::Index block() const { return block_; }
+  Eigen::Index block() const { return m_.block; }
+  // The matrix as stored
+  const BlockRows& blocks() const { return m_; }
   const RowLoop& loop() const { return *loop_; }
 
   // y = A x
@@ -67,20 +74,11 @@ class SparseRows {
   void residual(const Eigen::VectorXd& b, const Eigen::VectorXd& x, Eigen::VectorXd& r) const;
 
  private:
-  Eigen::Index count_blocks(const Eigen::SparseMatrix<double>& A, Eigen::Index block);
-  void assign_rows(const Eigen::SparseMatrix<double>& A);
-  void assign_blocks(const Eigen::SparseMatrix<double>& A, Eigen::Index block);
   template <bool Subtract, class First>
   void over_rows(const Eigen::VectorXd& x, const First& first, Eigen::VectorXd& out) const;
 
-  // Compressed rows: row i's entries are [start_[i], start_[i + 1]) of
-  // column_ and value_, by increasing column.  By blocks (block_ > 1) the
-  // same over block rows: block k is at block column column_[k], its values
-  // value_[B^2 k, B^2 (k + 1)) by columns
-  Eigen::Index rows_ = 0, cols_ = 0, block_ = 1;
-  std::vector<int> start_, column_;
-  std::vector<int> next_, seen_;  // assign's work, one per row or block row
-  std::vector<double> value_;
+  BlockRows m_;  // by rows: blocks of 1 x 1
+  BlockRowsWork work_;
   const RowLoop* loop_ = &one_thread();
 };
 
