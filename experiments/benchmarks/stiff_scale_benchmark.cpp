@@ -5,10 +5,10 @@
 //   - our backward Euler and linearized backward Euler on N x N stiff
 //     cloths, N = 16, 32, 64 (and 128 for some), ten steps at dt = 1e-2, on
 //     the velocity system by BiCGSTAB with the multigrid (the default
-//     above 50000 states) or Jacobi preconditioner, and by the sparse LU
-//     (the default below): the
-//     multigrid keeps the iterations per solve nearly flat, so its cost grows
-//     about linearly with N^2, where Jacobi's iterations and the LU's fill grow.
+//     above 1000 states) or Jacobi preconditioner, and by the sparse LU
+//     (the default below): the multigrid keeps the iterations per solve
+//     nearly flat, so its cost grows about linearly with N^2, where
+//     Jacobi's iterations and the LU's fill grow.
 //   - linearized backward Euler with the definite Jacobian (jacobian =
 //     definite) on the same cloths, by Cholesky and by CG with the multigrid;
 //   - first, the stiffness sweep (stiffness_sweep.hpp: explicit methods at

@@ -96,11 +96,15 @@ ShiftedLinearSolver& ShiftedLinearSolver::operator=(ShiftedLinearSolver&&) noexc
 
 void ShiftedLinearSolver::prepare(const OdeSystem& system, const SolveOptions& options) {
   const std::size_t n = system.dimension();
+  const std::string jacobian = setting(options, "jacobian").value_or("exact");
+  if (jacobian != "exact" && jacobian != "definite")
+    throw UsageError("jacobian must be exact or definite, not '" + jacobian + "'");
+  definite_ = jacobian == "definite";
   const std::string choice = setting(options, "linear_solver").value_or("");
   if (choice.empty()) {
-    kind_ = !system.has_sparse_jacobian() || n <= dense_limit ? Kind::dense
-            : n <= sparse_lu_limit                            ? Kind::sparse
-                                                              : Kind::iterative;
+    kind_ = !system.has_sparse_jacobian() || n <= dense_limit            ? Kind::dense
+            : n <= (definite_ ? sparse_definite_limit : sparse_lu_limit) ? Kind::sparse
+                                                                         : Kind::iterative;
   } else if (choice == "dense") {
     kind_ = Kind::dense;
   } else if (choice == "sparse" || choice == "iterative") {
@@ -125,10 +129,6 @@ void ShiftedLinearSolver::prepare(const OdeSystem& system, const SolveOptions& o
     throw UsageError("preconditioner must be multigrid or jacobi, not '" + preconditioner + "'");
   }
   krylov_tolerance_ = positive_setting(options, "linear_rtol", 1e-12, 1.0);
-  const std::string jacobian = setting(options, "jacobian").value_or("exact");
-  if (jacobian != "exact" && jacobian != "definite")
-    throw UsageError("jacobian must be exact or definite, not '" + jacobian + "'");
-  definite_ = jacobian == "definite";
   if (definite_ && !system.has_definite_jacobian())
     throw UsageError(
         "jacobian = definite needs a system with a definite form of its Jacobian "

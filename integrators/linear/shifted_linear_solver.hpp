@@ -8,12 +8,16 @@
 //              solves (setting "linear_rtol"; Newton's solves stop at 1e-3
 //              unless it is set, implicit_stage.hpp).
 // Chosen by size for a system with a sparse Jacobian (dense up to 64 states,
-// sparse up to 50000, iterative above: in stiff_scale_benchmark the LU leads
-// up to the 64 x 64 cloth for Newton's backward Euler (about two
-// factorizations a step and several solves), and leads or trails the
-// multigrid from run to run for the linearized form; the multigrid BiCGSTAB
-// grows more slowly with size)
-// unless the settings say linear_solver = dense | sparse | iterative.
+// sparse up to 1000, iterative above; with jacobian = definite sparse up to
+// 50000) unless the settings say linear_solver = dense | sparse | iterative.
+// In stiff_scale_benchmark (one run, one thread) BiCGSTAB with the multigrid
+// and the LU take about as long a step on the 11 x 11 cloth (726 states),
+// and from the 16 x 16 one (1524) on the multigrid is ahead, for both
+// methods (1.5x there, 3.6x at 64 x 64); below, the multigrid's coarsest
+// level is the whole velocity system, factored dense.  On the definite form
+// Cholesky leads CG with the multigrid up to the 64 x 64 cloth (24564
+// states: 22 against 24 ms a step) and trails at 128 x 128 (187 against
+// 114 ms).
 //
 // With the setting jacobian = definite, J is the system's definite form W
 // (OdeSystem::definite_sparse_jacobian): the velocity system stays positive
@@ -66,8 +70,10 @@ class ShiftedLinearSolver {
   ShiftedLinearSolver& operator=(ShiftedLinearSolver&&) noexcept;
 
   // By default a system with a sparse Jacobian is solved densely up to 64
-  // states, by the sparse LU up to 50000 and iteratively above.
-  static constexpr std::size_t dense_limit = 64, sparse_lu_limit = 50000;
+  // states, by the sparse kind up to 1000 (the definite form: 50000) and
+  // iteratively above.
+  static constexpr std::size_t dense_limit = 64, sparse_lu_limit = 1000,
+                               sparse_definite_limit = 50000;
 
   // Choose the kind (settings "linear_solver", "preconditioner",
   // "linear_rtol", else by size) and the Jacobian's form (setting "jacobian"

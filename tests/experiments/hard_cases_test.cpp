@@ -159,29 +159,34 @@ TEST_CASE("on the stiff cloth the velocity system's BiCGSTAB takes the sparse LU
   // step.  Measured: 1e-14 m after five steps; 1e-9 m is checked.
   const auto cloth = load("stiff_cloth");
   std::vector<std::vector<double>> finals;
-  for (const char* preconditioner : {"", "multigrid", "jacobi"}) {
+  // The LU first; "" is the default above 1000 states, the multigrid
+  for (const char* preconditioner : {"lu", "", "jacobi"}) {
     std::vector<double> y(cloth->dimension());
     cloth->initial_state(y);
     SolveOptions options;
     options.dt = 1e-2;
-    if (*preconditioner) {
+    if (std::string(preconditioner) == "lu") {
+      options.settings["linear_solver"] = "sparse";
+    } else if (*preconditioner) {
       options.settings["linear_solver"] = "iterative";
       options.settings["preconditioner"] = preconditioner;
-    }  // else the default up to 50000 states: the sparse LU
+    }
     const SolveResult r =
         make_method("linearized-backward-euler")->integrate(*cloth, 0.0, 0.05, y, options);
     REQUIRE(r.status == SolveStatus::ok);
     const std::string& used = r.statistics.jacobian_source;
     INFO(used);
-    if (!*preconditioner) CHECK(used == "analytic (sparse LU, velocity system)");
-    if (*preconditioner) {
+    if (std::string(preconditioner) == "lu") {
+      CHECK(used == "analytic (sparse LU, velocity system)");
+    } else {
       CHECK(used.find("velocity system") != std::string::npos);
       CHECK(used.find("fallback") == std::string::npos);
     }
-    if (std::string(preconditioner) == "multigrid") {
-      // The multigrid keeps BiCGSTAB near 25 iterations per solve at this size
+    if (!*preconditioner) {
+      // The multigrid keeps BiCGSTAB near 12 iterations per solve at this size
+      CHECK(used.find("BiCGSTAB, multigrid") != std::string::npos);
       const std::uint64_t iterations = std::stoull(used.substr(used.find(": ") + 2));
-      CHECK(iterations <= 40 * r.statistics.linear_solves);
+      CHECK(iterations <= 20 * r.statistics.linear_solves);
     }
     finals.push_back(y);
   }
