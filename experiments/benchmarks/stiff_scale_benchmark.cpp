@@ -214,9 +214,10 @@ void run_sweep(const std::string& folder) {
       const double parts = p.derivative + p.jacobian + p.factor + p.solve;
       std::cout << "one linearized backward Euler step" << (definite ? " (jacobian=definite)" : "")
                 << ", " << N << " x " << N << " cloth, k 5e6, dt 5e-3: " << p.whole << " ms; f "
-                << p.derivative << " ms, J " << p.jacobian << " ms, assembly + "
-                << (definite ? "Cholesky " : "LU ") << p.factor << " ms, solve " << p.solve
-                << " ms, the rest (not broken down: the first step's ordering of the unknowns "
+                << p.derivative << " ms, J " << p.jacobian
+                << " ms, assembly + factorization or preconditioner setup " << p.factor
+                << " ms, solve " << p.solve << " ms (" << p.solver
+                << "), the rest (not broken down: the first step's ordering of the unknowns "
                    "shared over ten, the method's setup, the step's vectors) ";
       // The parts are timed apart on a warm solver: under noise they can add
       // up to more than the whole, and a negative rest would mislead

@@ -233,6 +233,7 @@ StepProfile profile_linearized_step(std::size_t N, double k, double dt, bool def
   // factor() evaluates J, assembles the velocity system and factors it
   p.factor = time([&] { solver.factor(*system, 5 * dt, y, dt); }) - p.jacobian;
   p.solve = time([&] { solver.solve(f, x); });
+  p.solver = solver.description();
   // A whole step, from ten in one run (the first one orders the unknowns)
   std::vector<double> y_step = y;
   p.whole = 0.1 * time([&] {

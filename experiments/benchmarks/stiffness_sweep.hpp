@@ -73,6 +73,7 @@ void write_sweep(const std::vector<SweepRow>& rows, const SweepSettings& setting
 // tenth of ten).
 struct StepProfile {
   double derivative = 0.0, jacobian = 0.0, factor = 0.0, solve = 0.0, whole = 0.0;
+  std::string solver;  // "analytic (sparse LU, velocity system)" and the like
 };
 StepProfile profile_linearized_step(std::size_t N, double k, double dt, bool definite = false);
 

@@ -39,6 +39,17 @@ int diagonal_block(const BlockRows& A, Eigen::Index I) {
   return at != last && *at == I ? static_cast<int>(at - A.column.data()) : -1;
 }
 
+// Every diagonal entry of A stored, nonzero and finite
+bool usable_diagonal(const BlockRows& A) {
+  for (Eigen::Index I = 0; I < A.block_rows; ++I) {
+    const int k = diagonal_block(A, I);
+    if (k < 0) return false;
+    for (Eigen::Index r = 0; r < A.block; ++r)
+      if (const double a = A.at(k)[(A.block + 1) * r]; !std::isfinite(a) || a == 0.0) return false;
+  }
+  return true;
+}
+
 Graph strength_graph(const BlockRows& A) {
   // Node I holds the unknowns [B I, B (I + 1)): I ~ J when
   // |A_IJ|_F >= theta sqrt(|A_II|_F |A_JJ|_F), either way round
@@ -126,30 +137,27 @@ int aggregate(const Graph& graph, std::vector<int>& of) {
 // smooths poorly across them (a slanted spring's k d d^T couples them); it
 // halved the Krylov iterations on the stiff cloths (stiff_scale_benchmark).
 // A block that LU finds singular or ill-conditioned (rcond < 1e-12) keeps its
-// diagonal's inverse.  False if a diagonal entry is zero or not finite.
-bool block_diagonal_inverse(const BlockRows& A, std::vector<double>& inverse) {
+// diagonal's inverse.  A's diagonal is usable (above).
+void block_diagonal_inverse(const BlockRows& A, std::vector<double>& inverse) {
   const Eigen::Index B = A.block, area = B * B;
   inverse.resize(static_cast<std::size_t>(A.block_rows * area));
   Eigen::MatrixXd D(B, B), D_inverse(B, B);
   Eigen::FullPivLU<Eigen::MatrixXd> lu(B, B);
   for (Eigen::Index I = 0; I < A.block_rows; ++I) {
-    const int k = diagonal_block(A, I);
-    if (k < 0) return false;
-    D = Eigen::Map<const Eigen::MatrixXd>(A.at(k), B, B);
-    if (!D.diagonal().allFinite() || !(D.diagonal().array() != 0.0).all()) return false;
+    D = Eigen::Map<const Eigen::MatrixXd>(A.at(diagonal_block(A, I)), B, B);
     if (B == 1) {
       D_inverse(0, 0) = 1.0 / D(0, 0);
     } else if (lu.compute(D); lu.isInvertible() && lu.rcond() >= 1e-12) {
       D_inverse = lu.inverse();
       // A symmetric block's inverse is made symmetric (LU's is to round-off
-      // only): CG needs a symmetric V-cycle
+      // only): CG needs a symmetric V-cycle (the coarse levels' blocks, from
+      // the products, are symmetric to round-off)
       if (D == D.transpose()) D_inverse = 0.5 * (D_inverse + D_inverse.transpose());
     } else {
       D_inverse = D.diagonal().cwiseInverse().asDiagonal();
     }
     std::copy_n(D_inverse.data(), area, inverse.data() + I * area);
   }
-  return true;
 }
 
 // x = W r, or x += W r, W block diagonal (its blocks as above)
@@ -248,6 +256,13 @@ void prolongation(const BlockRows& A, const std::vector<int>& of, Eigen::Index a
 
 bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
                                Eigen::Index block) {
+  ready_ = build(fine, fine_rows, block);
+  if (!ready_) levels_.clear();  // no stale level outlives a failed setup
+  return ready_;
+}
+
+bool AlgebraicMultigrid::build(const Matrix& fine, const SparseRows& fine_rows,
+                               Eigen::Index block) {
   assert(fine_rows.rows() == fine.rows() && fine_rows.cols() == fine.cols());
   if (block < 1 || block > 3 || fine.rows() % block != 0) block = 1;
   block_ = block;
@@ -261,10 +276,13 @@ bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
   }
   const double fine_entries = static_cast<double>(std::max<std::size_t>(A->value.size(), 1));
   double entries = 0.0;
-  levels_.reserve(max_levels);  // A may point into a level: no reallocation moves them
-  std::size_t used = 0;         // levels_ keeps its levels' arrays from the last setup
+  // levels_ keeps its levels' arrays from the last setup: each level's are
+  // swapped into the scratch matrices it is built in (their sizes fit), and
+  // back
+  std::size_t used = 0;
   while (true) {
     const bool finest = used == 0;
+    if (!usable_diagonal(*A)) return false;
     if (A->rows() <= coarsest_size || used + 1 >= max_levels) break;
     const int aggregates = aggregate(strength_graph(*A), aggregate_of_);
     if (aggregates == 0 || aggregates * block > 0.8 * static_cast<double>(A->rows()))
@@ -276,9 +294,12 @@ bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
       A = &level.A.blocks();
     }
     if (!smoother(finest ? fine_rows : level.A, *A, level.smoother)) return false;
+    level.P.assign(P_, loop);  // P_ and R_ take this level's last arrays
+    level.R.assign(R_, loop);
     prolongation(*A, aggregate_of_, aggregates, level.smoother, P_, product_work_);
     transpose(P_, R_);
-    // A_c = R (A P), Galerkin
+    // A_c = R (A P), Galerkin, in the next level's last arrays where it had one
+    if (used < levels_.size()) levels_[used].A.assign(coarse_, loop);
     multiply(*A, P_, AP_, product_work_);
     multiply(R_, AP_, coarse_, product_work_);
     level.P.assign(P_, loop);
@@ -318,7 +339,7 @@ bool AlgebraicMultigrid::setup(const Matrix& fine, const SparseRows& fine_rows,
 
 bool AlgebraicMultigrid::smoother(const SparseRows& A_rows, const BlockRows& A,
                                   std::vector<double>& W) const {
-  if (!block_diagonal_inverse(A, W)) return false;
+  block_diagonal_inverse(A, W);
   const double omega = 4.0 / (3.0 * jacobi_radius(A_rows, block_, W));
   if (!std::isfinite(omega) || !(omega > 0.0)) return false;
   for (double& w : W) w *= omega;
@@ -363,6 +384,7 @@ void AlgebraicMultigrid::cycle(std::size_t l, const Eigen::VectorXd& b, Eigen::V
 }
 
 void AlgebraicMultigrid::apply(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+  assert(ready_);
   cycle(0, b, x);
 }
 

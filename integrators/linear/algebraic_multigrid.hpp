@@ -24,7 +24,7 @@
 // Apply: one V-cycle from x = 0 with two smoother sweeps, x += W (b - A x),
 // before and after the coarse correction.  The V-cycle is
 // a fixed linear operator, as BiCGSTAB (bicgstab.hpp) requires of a preconditioner.
-// Its products with A, P and R are taken by rows (sparse_rows.hpp), on the
+// Its products with A, P and R are taken by (block) rows (sparse_rows.hpp), on the
 // threads of the fine matrix's loop where they are large.  The setup's
 // products (A P0, W A P0, R A P) run by blocks (block_rows.hpp) on one
 // thread, into arrays kept from the last setup.
@@ -60,8 +60,8 @@ class AlgebraicMultigrid final : public Preconditioner {
   void apply(const Eigen::VectorXd& b, Eigen::VectorXd& x) const override;
 
   std::size_t levels() const { return levels_.size() + 1; }
-  // (sum of the nonzeros of all levels) / (nonzeros of A): the work of a
-  // V-cycle in fine-matrix products.
+  // (sum of the stored values of all levels) / (those of A), by blocks
+  // (their zeros counted): the work of a V-cycle in fine-matrix products.
   double operator_complexity() const { return operator_complexity_; }
 
  private:
@@ -71,11 +71,13 @@ class AlgebraicMultigrid final : public Preconditioner {
     std::vector<double> smoother;            // W = omega D_B^-1, its blocks by columns
     mutable Eigen::VectorXd x, b, residual;  // V-cycle work, sized once (x, b: coarse levels)
   };
+  bool build(const Matrix& A, const SparseRows& A_rows, Eigen::Index block);
   void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
   // W = omega D_B^-1 of A by blocks (A_rows: A as the V-cycle multiplies
-  // it, for rho); false if a diagonal entry is zero or W is not finite
+  // it, for rho; A's diagonal usable); false if W is not finite
   bool smoother(const SparseRows& A_rows, const BlockRows& A, std::vector<double>& W) const;
 
+  bool ready_ = false;  // the last setup succeeded
   const SparseRows* fine_ = nullptr;
   Eigen::Index block_ = 1;     // of every level: a coarse node holds one aggregate's components
   std::vector<Level> levels_;  // fine to coarse, without the coarsest

@@ -40,8 +40,9 @@ struct ShiftedLinearSolver::Dense {
 // second-order system, else A dy = b itself.  The column ordering (SparseLU's
 // analyzePattern) is recomputed only when the Jacobian's pattern changes, as
 // it does when contacts come and go, and so is Cholesky's analysis.  The LU
-// and the multigrid setup allocate inside Eigen; M by rows (M_rows) reuses
-// its arrays; Cholesky's factorization, its solves and the Krylov solves
+// allocates inside Eigen, the multigrid's setup its graph and its coarsest
+// matrix (its levels reuse their arrays); M by rows (M_rows) reuses its
+// arrays; Cholesky's factorization, its solves and the Krylov solves
 // allocate nothing.
 struct ShiftedLinearSolver::Sparse {
   using Matrix = Eigen::SparseMatrix<double>;

@@ -10,10 +10,11 @@
 // Chosen by size for a system with a sparse Jacobian (dense up to 64 states,
 // sparse up to 1000, iterative above; with jacobian = definite sparse up to
 // 50000) unless the settings say linear_solver = dense | sparse | iterative.
-// In stiff_scale_benchmark (one run, one thread) BiCGSTAB with the multigrid
-// and the LU take about as long a step on the 11 x 11 cloth (726 states),
-// and from the 16 x 16 one (1524) on the multigrid is ahead, for both
-// methods (1.5x there, 3.6x at 64 x 64); below, the multigrid's coarsest
+// In stiff_scale_benchmark (one run, one thread; the 11 x 11 cloth in a
+// run with that size added) BiCGSTAB with the multigrid and the LU take
+// about as long a step on the 11 x 11 cloth (714 states), and from the
+// 16 x 16 one (1524) on the multigrid is ahead, for both methods (1.5x
+// there, 3.6x at 64 x 64); below about 600 states the multigrid's coarsest
 // level is the whole velocity system, factored dense.  On the definite form
 // Cholesky leads CG with the multigrid up to the 64 x 64 cloth (24564
 // states: 22 against 24 ms a step) and trails at 128 x 128 (187 against

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cassert>
+#include <stdexcept>
+#include <string>
 
 namespace stepwise {
 
@@ -51,7 +53,9 @@ void SparseRows::assign(const Matrix& A, const RowLoop& loop, Eigen::Index block
 }
 
 void SparseRows::assign(BlockRows& A, const RowLoop& loop) {
-  assert(A.block >= 1 && A.block <= 3);
+  if (A.block < 1 || A.block > 3)  // the products know blocks of 1, 2 and 3
+    throw std::invalid_argument("SparseRows takes blocks of 1, 2 or 3 rows, not " +
+                                std::to_string(A.block));
   loop_ = &loop;
   std::swap(m_, A);
 }

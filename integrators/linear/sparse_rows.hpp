@@ -10,10 +10,11 @@
 // A * x (compiled without fused multiply-adds, integrators/CMakeLists.txt).
 //
 // A matrix whose entries fill most of aligned B x B blocks (B = 2 or 3: the
-// velocity system of a 2D or 3D particle scene, and the multigrid's levels
-// built from it; at most one missing entry for every two stored) is stored
-// by blocks: one column index per block, the block's values by columns, its
-// missing entries as zeros.  A block row sums its B rows side by side, each
+// velocity system of a 2D or 3D particle scene; at most one missing entry
+// for every two stored) is stored by blocks (block_rows.hpp): one column
+// index per block, the block's values by columns, its missing entries as
+// zeros.  The multigrid builds its levels by blocks and hands them over as
+// they are.  A block row sums its B rows side by side, each
 // still over its columns left to right, reading one index per B^2 values
 // where rows read one per value: on the 128 x 128 cloth's velocity system
 // 8.4 bytes a nonzero instead of 12, and a product twice as fast (0.15 ns a
@@ -46,9 +47,9 @@ class SparseRows {
     assign(A, loop, block);
   }
   SparseRows(const Eigen::SparseMatrix<double>&, RowLoop&&, Eigen::Index = 1) = delete;
-  // The same, into this one's arrays: a matrix of no more nonzeros than an
-  // earlier one allocates nothing (the implicit methods assign each new
-  // Jacobian's matrix)
+  // The same, into this one's arrays: a matrix of no more stored blocks
+  // than an earlier one allocates nothing (the implicit methods assign each
+  // new Jacobian's matrix)
   void assign(const Eigen::SparseMatrix<double>& A, const RowLoop& loop = one_thread(),
               Eigen::Index block = 1);
   void assign(const Eigen::SparseMatrix<double>&, RowLoop&&, Eigen::Index = 1) = delete;

@@ -194,6 +194,30 @@ TEST_CASE("on the stiff cloth the velocity system's BiCGSTAB takes the sparse LU
     CHECK(position_gap(*cloth, finals[k], finals[0]) <= 1e-9);
 }
 
+TEST_CASE("on the falling stiff cloth the multigrid's iterations stay low",
+          "[numeric][linear][hard]") {
+  // Ten linearized backward Euler steps of 1e-2 s on the 32 x 32 stiff
+  // cloth: as it falls and stretches, its velocity system couples each
+  // particle's components more strongly (a slanted spring's k d d^T), and
+  // the multigrid's block-Jacobi smoother relaxes them together.  Measured
+  // 13.7 BiCGSTAB iterations a solve; with a point-Jacobi smoother the same
+  // multigrid took 25.1 (stiff_scale_benchmark's 32 x 32 case before the
+  // blocks), so 18 is checked
+  const auto cloth = load("stiff_cloth");
+  std::vector<double> y(cloth->dimension());
+  cloth->initial_state(y);
+  SolveOptions options;
+  options.dt = 1e-2;
+  const SolveResult r =
+      make_method("linearized-backward-euler")->integrate(*cloth, 0.0, 0.1, y, options);
+  REQUIRE(r.status == SolveStatus::ok);
+  const std::string& used = r.statistics.jacobian_source;
+  INFO(used);
+  REQUIRE(used.find("BiCGSTAB, multigrid") != std::string::npos);
+  REQUIRE(r.statistics.linear_solves == 10);
+  CHECK(std::stoull(used.substr(used.find(": ") + 2)) <= 18 * r.statistics.linear_solves);
+}
+
 TEST_CASE(
     "the stiff chain at dt = 1e-2 completes with every implicit method: failed steps are split",
     "[numeric][hard]") {

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "integrators/linear/bicgstab.hpp"
@@ -11,6 +12,7 @@
 using namespace stepwise;
 using Matrix = AlgebraicMultigrid::Matrix;
 using stepwise::testing::laplacian;
+using stepwise::testing::laplacian_in_blocks;
 
 namespace {
 
@@ -210,11 +212,13 @@ TEST_CASE("the smoother relaxes a block's strongly coupled components together",
           "[numeric][linear][multigrid]") {
   // A = L (x) I_2 + I (x) C, C = 100 [1, -0.99; -0.99, 1]: each node's two
   // components are coupled far more strongly than the nodes are (C's
-  // eigenvalues 1 on (1, 1) and 199 on (1, -1), against L's 0 to 8).  Point
-  // Jacobi divides by the diagonal 104 and damps the (1, 1) components of
-  // rough errors by only 1 - omega 9 / 104 ~ 0.94 a sweep; block Jacobi
-  // divides by the block 4 I + C, which holds the coupling, and the cycle
-  // contracts as on the Laplacian alone
+  // eigenvalues 1 on (1, 1) and 199 on (1, -1), against L's 0 to 8).  Every
+  // coupling between nodes is weak by the strength measure (|-I|_F = 1.4
+  // against 0.08 |4 I + C|_F = 16), so coarsening stalls at once and the
+  // cycle is the smoother alone: 10 sweeps.  Point Jacobi divides by the
+  // diagonal 104 and damps the (1, 1) components of rough errors by only
+  // 1 - omega 9 / 104 ~ 0.94 a sweep; block Jacobi divides by the block
+  // 4 I + C, which holds the coupling (measured: 0.94 and 0.19 a cycle)
   const Matrix L = laplacian(48);
   std::vector<Eigen::Triplet<double>> coupling;
   for (int node = 0; node < L.rows(); ++node)
@@ -225,9 +229,48 @@ TEST_CASE("the smoother relaxes a block's strongly coupled components together",
   const SparseRows A_rows(A);
   AlgebraicMultigrid multigrid;
   REQUIRE(multigrid.setup(A, A_rows, 2));
+  REQUIRE(multigrid.levels() == 1);  // the smoother's sweeps alone
   CHECK(contraction(A, multigrid) < 0.5);
-  // The V-cycle stays symmetric with the blocks' inverses (CG's requirement)
+  // The sweeps are symmetric with the blocks' inverses (CG's requirement)
   CHECK(asymmetry(multigrid, A.rows()) <= 1e-12);
+}
+
+TEST_CASE("the V-cycle by 3 x 3 blocks is symmetric and contracts",
+          "[numeric][linear][multigrid]") {
+  // The Laplacian times a full symmetric positive definite 3 x 3 block:
+  // several levels, each smoothed by the blocks' inverses
+  const Matrix A = laplacian_in_blocks(48);
+  const SparseRows A_rows(A, one_thread(), 3);
+  AlgebraicMultigrid multigrid;
+  REQUIRE(multigrid.setup(A, A_rows, 3));
+  INFO("levels " << multigrid.levels());
+  REQUIRE(multigrid.levels() >= 2);
+  CHECK(contraction(A, multigrid) < 0.5);
+  CHECK(asymmetry(multigrid, A.rows()) <= 1e-12);
+}
+
+TEST_CASE("a multigrid set up again gives the bits of a new one", "[linear][multigrid]") {
+  // The levels keep their arrays between setups: after a larger matrix, a
+  // smaller one and a failed setup, the V-cycle of the first matrix again
+  // is that of a multigrid that saw only it
+  const Matrix large = laplacian_in_blocks(48), small = laplacian_in_blocks(20);
+  Matrix broken = laplacian_in_blocks(30);
+  broken.coeffRef(7, 7) = 0.0;
+  const SparseRows large_rows(large, one_thread(), 3), small_rows(small, one_thread(), 3),
+      broken_rows(broken, one_thread(), 3);
+  AlgebraicMultigrid fresh, reused;
+  REQUIRE(fresh.setup(large, large_rows, 3));
+  REQUIRE(reused.setup(large, large_rows, 3));
+  REQUIRE(reused.setup(small, small_rows, 3));
+  CHECK_FALSE(reused.setup(broken, broken_rows, 3));
+  REQUIRE(reused.setup(large, large_rows, 3));
+  CHECK(reused.levels() == fresh.levels());
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(large.rows(), -1.0, 2.0).array().sin();
+  Eigen::VectorXd expected, x;
+  fresh.apply(b, expected);
+  reused.apply(b, x);
+  CHECK(std::memcmp(x.data(), expected.data(),
+                    sizeof(double) * static_cast<std::size_t>(x.size())) == 0);
 }
 
 TEST_CASE("a singular diagonal block keeps its diagonal's inverse in the smoother",

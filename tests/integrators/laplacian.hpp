@@ -25,4 +25,21 @@ inline Eigen::SparseMatrix<double> laplacian(int N) {
   return A;
 }
 
+// The Laplacian on an N x N grid times a full symmetric positive definite
+// 3 x 3 block: every block whole, as a 3D cloth's velocity system
+inline Eigen::SparseMatrix<double> laplacian_in_blocks(int N) {
+  const Eigen::SparseMatrix<double> L = laplacian(N);
+  const double C[3][3] = {{4.0, 1.0, 0.5}, {1.0, 3.0, 0.2}, {0.5, 0.2, 2.0}};
+  std::vector<Eigen::Triplet<double>> entries;
+  for (Eigen::Index j = 0; j < L.outerSize(); ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L, j); it; ++it)
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          entries.emplace_back(static_cast<int>(3 * it.row() + r), static_cast<int>(3 * j + c),
+                               it.value() * C[r][c]);
+  Eigen::SparseMatrix<double> A(3 * L.rows(), 3 * L.cols());
+  A.setFromTriplets(entries.begin(), entries.end());
+  return A;
+}
+
 }  // namespace stepwise::testing

@@ -19,6 +19,7 @@
 using namespace stepwise;
 using Matrix = Eigen::SparseMatrix<double>;
 using stepwise::testing::laplacian;
+using stepwise::testing::laplacian_in_blocks;
 
 namespace {
 
@@ -188,23 +189,6 @@ TEST_CASE("products by 2 x 2 and 3 x 3 blocks have the bits of Eigen's, whole or
   CHECK(SparseRows(scattered(3000), one_thread(), 3).block() == 1);
   CHECK(SparseRows(in_blocks(1000, 1000, 3, false), one_thread(), 2).block() == 1);
   CHECK(SparseRows(in_blocks(1000, 1000, 3, false), one_thread(), 4).block() == 1);
-}
-
-// The Laplacian on an N x N grid times a full symmetric positive definite
-// 3 x 3 block: every block whole, as a 3D cloth's velocity system
-Matrix laplacian_in_blocks(int N) {
-  const Matrix L = laplacian(N);
-  const double C[3][3] = {{4.0, 1.0, 0.5}, {1.0, 3.0, 0.2}, {0.5, 0.2, 2.0}};
-  std::vector<Eigen::Triplet<double>> entries;
-  for (Eigen::Index j = 0; j < L.outerSize(); ++j)
-    for (Matrix::InnerIterator it(L, j); it; ++it)
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c)
-          entries.emplace_back(static_cast<int>(3 * it.row() + r), static_cast<int>(3 * j + c),
-                               it.value() * C[r][c]);
-  Matrix A(3 * L.rows(), 3 * L.cols());
-  A.setFromTriplets(entries.begin(), entries.end());
-  return A;
 }
 
 TEST_CASE("BiCGSTAB with the multigrid on three threads has the bits of one thread",
