@@ -7,7 +7,8 @@ namespace stepwise {
 
 using Matrix = Eigen::SparseMatrix<double>;
 
-Eigen::Index to_block_rows(const Matrix& A, Eigen::Index B, BlockRows& out, BlockRowsWork& work) {
+Eigen::Index to_block_rows(const Matrix& A, Eigen::Index B, BlockRows& out, BlockRowsWork& work,
+                           std::vector<std::uint32_t>* places) {
   assert(B >= 1 && A.rows() % B == 0 && A.cols() % B == 0);
   // Column j of the column-major A (compressed or not): its entries are
   // [outer[j], outer[j] + size(j)) of the row indices and values, by increasing row
@@ -44,6 +45,11 @@ Eigen::Index to_block_rows(const Matrix& A, Eigen::Index B, BlockRows& out, Bloc
   out.value.resize(blocks * area);
   work.next.assign(out.start.begin(), out.start.end() - 1);
   work.seen.assign(block_rows, -1);
+  if (places && (sizes || out.value.size() > UINT32_MAX)) {
+    places->clear();
+    places = nullptr;
+  }
+  if (places) places->resize(static_cast<std::size_t>(entries));
   for (Eigen::Index j = 0; j < A.cols(); ++j) {
     const auto J = static_cast<int>(j / B);
     for (int k = outer[j]; k < outer[j] + size(j); ++k) {
@@ -55,7 +61,9 @@ Eigen::Index to_block_rows(const Matrix& A, Eigen::Index B, BlockRows& out, Bloc
         std::fill_n(out.value.data() + at * area, area, 0.0);
       }
       const auto at = static_cast<std::size_t>(work.next[I] - 1);
-      out.value[at * area + static_cast<std::size_t>(B * (j % B) + row[k] % B)] = value[k];
+      const std::size_t place = at * area + static_cast<std::size_t>(B * (j % B) + row[k] % B);
+      out.value[place] = value[k];
+      if (places) (*places)[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(place);
     }
   }
   return entries;

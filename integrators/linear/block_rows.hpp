@@ -13,6 +13,7 @@
 // linearized step by Eigen's products, stiff_scale_benchmark).
 
 #include <Eigen/SparseCore>
+#include <cstdint>
 #include <vector>
 
 namespace stepwise {
@@ -38,9 +39,11 @@ struct BlockRowsWork {
 
 // out = A by B x B blocks (A compressed or not; its rows and columns
 // multiples of B); returns the number of A's entries (out's blocks hold
-// out.blocks() B^2 values, the rest zeros)
+// out.blocks() B^2 values, the rest zeros).  With `places`, A compressed
+// and out.value shorter than 2^32, places[k] is where A's k-th stored value
+// went in out.value (else places is left empty).
 Eigen::Index to_block_rows(const Eigen::SparseMatrix<double>& A, Eigen::Index block, BlockRows& out,
-                           BlockRowsWork& work);
+                           BlockRowsWork& work, std::vector<std::uint32_t>* places = nullptr);
 
 // Scratch of a product: one entry per block column of the result
 struct BlockProductWork {

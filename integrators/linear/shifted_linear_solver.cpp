@@ -72,6 +72,7 @@ struct ShiftedLinearSolver::Sparse {
   // on the system's threads
   SystemRowLoop loop;
   SparseRows M_rows;
+  bool rows_have_pattern = false;  // M_rows was built for M's present pattern
   Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>> lu;
   // Cholesky by the particles' 2 x 2 or 3 x 3 blocks (block_cholesky.hpp),
   // by scalars where the system's blocks are of another size
@@ -208,14 +209,18 @@ void ShiftedLinearSolver::factor(const OdeSystem& system, double t, std::span<co
   s.c = c;
   s.half = is_second_order(s.J, system.second_order_size()) ? system.second_order_size() : 0;
   factored_ = Factored::none;
-  assemble(c);
+  if (!assemble(c)) s.rows_have_pattern = false;
   note_pattern();
   if (kind_ == Kind::iterative) {
     if (lu_factorizations_left_ > 0) {
       --lu_factorizations_left_;
     } else {
       s.loop.system = &system;
-      s.M_rows.assign(s.M, s.loop, s.block);
+      // M's values alone while its pattern is the one M_rows was built for
+      if (!(s.rows_have_pattern && s.M_rows.assign_values(s.M))) {
+        s.M_rows.assign(s.M, s.loop, s.block);
+        s.rows_have_pattern = true;
+      }
       if (preconditioner_ == PreconditionerKind::multigrid
               ? s.multigrid.setup(s.M, s.M_rows, s.block)
               : s.jacobi.setup(s.M)) {
@@ -232,7 +237,7 @@ void ShiftedLinearSolver::factor(const OdeSystem& system, double t, std::span<co
   factor_sparse_lu();
 }
 
-void ShiftedLinearSolver::assemble(double c) {
+bool ShiftedLinearSolver::assemble(double c) {
   Sparse& s = *sparse_;
   const std::size_t m = s.half, size = m > 0 ? m : s.J.rows;
   // M's entry of J's entry k in row r: -c J (A), or for S the last m rows, -c^2 on
@@ -246,7 +251,7 @@ void ShiftedLinearSolver::assemble(double c) {
     for (std::size_t r = first_row; r < s.J.rows; ++r)
       for (std::size_t k = s.J.row_start[r]; k < s.J.row_start[r + 1]; ++k)
         values[s.slot[k]] += weight(s.J.column[k]) * s.J.value[k];
-    return;
+    return true;
   }
   s.triplets.clear();
   s.triplets.reserve(s.J.nonzeros() + size);
@@ -293,6 +298,7 @@ void ShiftedLinearSolver::assemble(double c) {
   s.slot_rows = s.J.row_start;
   s.slot_columns = s.J.column;
   s.slot_half = m;
+  return false;
 }
 
 namespace {

@@ -108,7 +108,8 @@ class ShiftedLinearSolver {
  private:
   struct Dense;
   struct Sparse;
-  void assemble(double c);
+  // M from J; true if J had the pattern of the last assembly
+  bool assemble(double c);
   void note_pattern();
   void factor_sparse_lu();
   std::string direct_factorizations() const;

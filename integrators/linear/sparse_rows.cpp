@@ -46,10 +46,19 @@ void SparseRows::assign(const Matrix& A, const RowLoop& loop, Eigen::Index block
   loop_ = &loop;
   // By blocks where their zeros add at most half the entries again
   if (block >= 2 && block <= 3 && A.rows() % block == 0 && A.cols() % block == 0) {
-    const Eigen::Index entries = to_block_rows(A, block, m_, work_);
+    const Eigen::Index entries = to_block_rows(A, block, m_, work_, &places_);
     if (2 * m_.blocks() * block * block <= 3 * entries) return;
   }
-  to_block_rows(A, 1, m_, work_);
+  to_block_rows(A, 1, m_, work_, &places_);
+}
+
+bool SparseRows::assign_values(const Matrix& A) {
+  if (!A.isCompressed() || A.rows() != rows() || A.cols() != cols() || places_.empty() ||
+      places_.size() != static_cast<std::size_t>(A.nonZeros()))
+    return false;
+  const double* value = A.valuePtr();
+  for (std::size_t k = 0; k < places_.size(); ++k) m_.value[places_[k]] = value[k];
+  return true;
 }
 
 void SparseRows::assign(BlockRows& A, const RowLoop& loop) {
@@ -58,6 +67,7 @@ void SparseRows::assign(BlockRows& A, const RowLoop& loop) {
                                 std::to_string(A.block));
   loop_ = &loop;
   std::swap(m_, A);
+  places_.clear();
 }
 
 template <bool Subtract, class First>

@@ -53,6 +53,12 @@ class SparseRows {
   void assign(const Eigen::SparseMatrix<double>& A, const RowLoop& loop = one_thread(),
               Eigen::Index block = 1);
   void assign(const Eigen::SparseMatrix<double>&, RowLoop&&, Eigen::Index = 1) = delete;
+  // A's values alone, A with the pattern of the matrix the last assign(A,
+  // ...) took (the implicit methods' matrices while the Jacobian's pattern
+  // stays): one pass over A's values into their places.  False, and
+  // nothing changed, where it cannot place them (A or the last matrix not
+  // compressed, another count of entries, the last assign by blocks).
+  bool assign_values(const Eigen::SparseMatrix<double>& A);
   // A's arrays taken as they are (A.block 1, 2 or 3), by swapping: A gets
   // this one's old arrays back, to be reused
   void assign(BlockRows& A, const RowLoop& loop = one_thread());
@@ -80,6 +86,9 @@ class SparseRows {
 
   BlockRows m_;  // by rows: blocks of 1 x 1
   BlockRowsWork work_;
+  // Where each stored value of the last matrix assigned from Eigen's went
+  // in m_.value (empty: that matrix was not compressed, or m_ came as blocks)
+  std::vector<std::uint32_t> places_;
   const RowLoop* loop_ = &one_thread();
 };
 

@@ -191,6 +191,45 @@ TEST_CASE("products by 2 x 2 and 3 x 3 blocks have the bits of Eigen's, whole or
   CHECK(SparseRows(in_blocks(1000, 1000, 3, false), one_thread(), 4).block() == 1);
 }
 
+TEST_CASE("new values on the same pattern give the products of a new matrix", "[unit][linear]") {
+  // assign_values places each stored value where assign put the last
+  // matrix's: the products are those of a SparseRows made from the new matrix
+  for (const int B : {1, 3})
+    for (const bool missing : {false, true}) {
+      INFO("blocks of " << B << (missing ? ", missing entries" : ""));
+      const Matrix A = B == 1 ? scattered(2000) : in_blocks(600, 600, 3, missing);
+      Matrix A2 = A;
+      for (Eigen::Index k = 0; k < A2.nonZeros(); ++k)
+        A2.valuePtr()[k] = std::sin(3.0 * static_cast<double>(k)) + 0.25;
+      SparseRows M(A, one_thread(), B);
+      REQUIRE(M.assign_values(A2));
+      const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(A.cols(), -2.0, 3.0).array().sin();
+      const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), 0.5, 1.5).array().exp();
+      check_products(M, A2, x, b);
+    }
+  // What it cannot place, it refuses, changing nothing
+  const Matrix A = scattered(500);
+  SparseRows M(A);
+  Matrix fewer = A;
+  fewer.coeffRef(0, 0) = 0.0;
+  fewer.prune(0.0);
+  REQUIRE(fewer.nonZeros() < A.nonZeros());
+  CHECK_FALSE(M.assign_values(fewer));
+  Matrix uncompressed = A;
+  uncompressed.uncompress();
+  CHECK_FALSE(M.assign_values(uncompressed));
+  SparseRows from_uncompressed(uncompressed);
+  CHECK_FALSE(from_uncompressed.assign_values(A));
+  BlockRows blocks;
+  BlockRowsWork work;
+  to_block_rows(A, 1, blocks, work);
+  M.assign(blocks);
+  CHECK_FALSE(M.assign_values(A));
+  const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(A.cols(), -2.0, 3.0).array().sin();
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), 0.5, 1.5).array().exp();
+  check_products(M, A, x, b);
+}
+
 TEST_CASE("BiCGSTAB with the multigrid on three threads has the bits of one thread",
           "[unit][linear][multigrid][threads]") {
   // 128^2 unknowns: the fine level's products are above the threshold, on
