@@ -163,30 +163,24 @@ void block_diagonal_inverse(const BlockRows& A, std::vector<double>& inverse) {
 // x = W r, or x += W r, W block diagonal (its blocks as above)
 template <int B>
 void block_diagonal_product(const std::vector<double>& W, const Eigen::VectorXd& r,
-                            Eigen::VectorXd& x, bool add, Eigen::Index runtime_block = 0) {
-  const Eigen::Index block = B > 0 ? B : runtime_block;
+                            Eigen::VectorXd& x, bool add) {
   if (!add) x.resize(r.size());
-  for (Eigen::Index first = 0; first < r.size(); first += block) {
-    const double* W_I = W.data() + first * block;
-    for (Eigen::Index a = 0; a < block; ++a) {
+  for (Eigen::Index first = 0; first < r.size(); first += B) {
+    const double* W_I = W.data() + first * B;
+    for (Eigen::Index a = 0; a < B; ++a) {
       double sum = 0.0;
-      for (Eigen::Index c = 0; c < block; ++c) sum += W_I[c * block + a] * r[first + c];
+      for (Eigen::Index c = 0; c < B; ++c) sum += W_I[c * B + a] * r[first + c];
       x[first + a] = add ? x[first + a] + sum : sum;
     }
   }
 }
 void block_diagonal_product(Eigen::Index block, const std::vector<double>& W,
                             const Eigen::VectorXd& r, Eigen::VectorXd& x, bool add) {
-  switch (block) {  // the particles' blocks with the sizes known to the compiler
-    case 1:
-      return block_diagonal_product<1>(W, r, x, add);
-    case 2:
-      return block_diagonal_product<2>(W, r, x, add);
-    case 3:
-      return block_diagonal_product<3>(W, r, x, add);
-    default:
-      return block_diagonal_product<0>(W, r, x, add, block);
-  }
+  // The multigrid's blocks are of 1, 2 or 3 unknowns (setup)
+  if (block == 3) return block_diagonal_product<3>(W, r, x, add);
+  if (block == 2) return block_diagonal_product<2>(W, r, x, add);
+  assert(block == 1);
+  block_diagonal_product<1>(W, r, x, add);
 }
 
 // rho(D_B^-1 A) by 15 power iterations, raised 10% to be on the safe side (a

@@ -24,10 +24,10 @@
 // Apply: one V-cycle from x = 0 with two smoother sweeps, x += W (b - A x),
 // before and after the coarse correction.  The V-cycle is
 // a fixed linear operator, as BiCGSTAB (bicgstab.hpp) requires of a preconditioner.
-// Its products with A, P and R are taken by (block) rows (sparse_rows.hpp), on the
-// threads of the fine matrix's loop where they are large.  The setup's
-// products (A P0, W A P0, R A P) run by blocks (block_rows.hpp) on one
-// thread, into arrays kept from the last setup.
+// Its products with A, P and R are taken by (block) rows (sparse_rows.hpp),
+// on the threads of the fine matrix's loop where they are large.  The
+// setup's products (A P0, W A P0, R A P) run by blocks (block_rows.hpp) on
+// one thread, into arrays kept from the last setup.
 //
 // Its cost grows linearly with the unknowns; on the matrices of implicit
 // steps of elastic scenes, I + h^2 M^-1 K and the like, the number of Krylov
@@ -50,10 +50,11 @@ class AlgebraicMultigrid final : public Preconditioner {
   // Build the hierarchy for A (square, nonzero diagonal) whose unknowns come
   // in blocks of `block` consecutive ones (the components of a particle:
   // 1, 2 or 3; another size counts as 1), aggregated together; A_rows is A
-  // by rows, whose loop the V-cycle's products run on (A itself is read only
-  // if A_rows is not stored by blocks of that size).  False if A has a zero
-  // or non-finite diagonal entry or the coarsest matrix is singular.  A_rows is referenced, not
-  // copied: it must outlive the multigrid's use (A need not).
+  // by rows, whose loop the V-cycle's products run on (A itself is read
+  // only if A_rows is not stored by blocks of that size).  False if A has a
+  // zero or non-finite diagonal entry or the coarsest matrix is singular.
+  // A_rows is referenced, not copied: it must outlive the multigrid's use
+  // (A need not).
   bool setup(const Matrix& A, const SparseRows& A_rows, Eigen::Index block = 1);
   bool setup(const Matrix&, SparseRows&&, Eigen::Index = 1) = delete;  // A_rows is referenced
   // x = V-cycle(b), an approximation of A^{-1} b; allocates nothing.
