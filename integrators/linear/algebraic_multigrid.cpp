@@ -18,11 +18,6 @@ constexpr int coarsest_sweeps = 10;
 constexpr std::size_t max_levels = 12;
 constexpr int smoothing_sweeps = 2;
 
-// Symmetrized strong-connection graph of A as adjacency lists (CSR)
-struct Graph {
-  std::vector<int> start, neighbour;
-};
-
 // The Frobenius norm of a block
 double norm(const BlockRows& A, int k) {
   const double* a = A.at(k);
@@ -50,15 +45,19 @@ bool usable_diagonal(const BlockRows& A) {
   return true;
 }
 
-Graph strength_graph(const BlockRows& A) {
+// The symmetrized strong-connection graph of A as adjacency lists (CSR)
+// into graph.start and graph.neighbour
+void strength_graph(const BlockRows& A, AlgebraicMultigrid::GraphWork& graph) {
   // Node I holds the unknowns [B I, B (I + 1)): I ~ J when
   // |A_IJ|_F >= theta sqrt(|A_II|_F |A_JJ|_F), either way round
   const auto nodes = static_cast<std::size_t>(A.block_rows);
-  std::vector<double> diagonal(nodes, 0.0);
+  std::vector<double>& diagonal = graph.diagonal;
+  diagonal.assign(nodes, 0.0);
   for (std::size_t I = 0; I < nodes; ++I)
     if (const int k = diagonal_block(A, static_cast<Eigen::Index>(I)); k >= 0)
       diagonal[I] = norm(A, k);
-  std::vector<std::pair<int, int>> edges;
+  std::vector<std::pair<int, int>>& edges = graph.edges;
+  edges.clear();
   for (std::size_t I = 0; I < nodes; ++I)
     for (int k = A.start[I]; k < A.start[I + 1]; ++k)
       if (const auto J = static_cast<std::size_t>(A.column[k]);
@@ -67,27 +66,26 @@ Graph strength_graph(const BlockRows& A) {
         edges.emplace_back(static_cast<int>(J), static_cast<int>(I));
       }
   // Adjacency lists by counting, each sorted and without repeats
-  Graph graph;
-  graph.start.assign(nodes + 1, 0);
-  for (const auto& edge : edges) ++graph.start[static_cast<std::size_t>(edge.first) + 1];
-  for (std::size_t I = 0; I < nodes; ++I) graph.start[I + 1] += graph.start[I];
-  std::vector<int> next(graph.start.begin(), graph.start.end() - 1);
-  std::vector<int> neighbour(edges.size());
-  for (const auto& [I, J] : edges) neighbour[static_cast<std::size_t>(next[I]++)] = J;
-  graph.neighbour.reserve(edges.size());
+  std::vector<int>& start = graph.start;
+  start.assign(nodes + 1, 0);
+  for (const auto& edge : edges) ++start[static_cast<std::size_t>(edge.first) + 1];
+  for (std::size_t I = 0; I < nodes; ++I) start[I + 1] += start[I];
+  graph.next.assign(start.begin(), start.end() - 1);
+  std::vector<int>& unsorted = graph.unsorted;
+  unsorted.resize(edges.size());
+  for (const auto& [I, J] : edges) unsorted[static_cast<std::size_t>(graph.next[I]++)] = J;
+  graph.neighbour.clear();
   for (std::size_t I = 0; I < nodes; ++I) {
-    const auto begin = neighbour.begin() + graph.start[I],
-               end = neighbour.begin() + graph.start[I + 1];
+    const auto begin = unsorted.begin() + start[I], end = unsorted.begin() + start[I + 1];
     std::sort(begin, end);
-    graph.start[I] = static_cast<int>(graph.neighbour.size());
+    start[I] = static_cast<int>(graph.neighbour.size());
     graph.neighbour.insert(graph.neighbour.end(), begin, std::unique(begin, end));
   }
-  graph.start[nodes] = static_cast<int>(graph.neighbour.size());
-  return graph;
+  start[nodes] = static_cast<int>(graph.neighbour.size());
 }
 
 // Aggregate index of every node (-1: isolated, left to the smoother); returns the count
-int aggregate(const Graph& graph, std::vector<int>& of) {
+int aggregate(AlgebraicMultigrid::GraphWork& graph, std::vector<int>& of) {
   const int n = static_cast<int>(graph.start.size()) - 1;
   constexpr int unassigned = -2, isolated = -1;
   of.assign(static_cast<std::size_t>(n), unassigned);
@@ -110,7 +108,8 @@ int aggregate(const Graph& graph, std::vector<int>& of) {
     ++count;
   }
   // Pass 2: the rest join a neighbouring aggregate of pass 1
-  std::vector<int> joined = of;
+  std::vector<int>& joined = graph.joined;
+  joined = of;
   for (int i = 0; i < n; ++i) {
     if (of[i] != unassigned) continue;
     for (int j : neighbours(i))
@@ -138,13 +137,14 @@ int aggregate(const Graph& graph, std::vector<int>& of) {
 // halved the Krylov iterations on the stiff cloths (stiff_scale_benchmark).
 // A block that LU finds singular or ill-conditioned (rcond < 1e-12) keeps its
 // diagonal's inverse.  A's diagonal is usable (above).
+template <int B>
 void block_diagonal_inverse(const BlockRows& A, std::vector<double>& inverse) {
-  const Eigen::Index B = A.block, area = B * B;
-  inverse.resize(static_cast<std::size_t>(A.block_rows * area));
-  Eigen::MatrixXd D(B, B), D_inverse(B, B);
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(B, B);
+  using Block = Eigen::Matrix<double, B, B>;  // fixed size: no allocation a block
+  inverse.resize(static_cast<std::size_t>(A.block_rows * B * B));
+  Eigen::FullPivLU<Block> lu;
   for (Eigen::Index I = 0; I < A.block_rows; ++I) {
-    D = Eigen::Map<const Eigen::MatrixXd>(A.at(diagonal_block(A, I)), B, B);
+    const Block D = Eigen::Map<const Block>(A.at(diagonal_block(A, I)));
+    Block D_inverse;
     if (B == 1) {
       D_inverse(0, 0) = 1.0 / D(0, 0);
     } else if (lu.compute(D); lu.isInvertible() && lu.rcond() >= 1e-12) {
@@ -152,12 +152,19 @@ void block_diagonal_inverse(const BlockRows& A, std::vector<double>& inverse) {
       // A symmetric block's inverse is made symmetric (LU's is to round-off
       // only): CG needs a symmetric V-cycle (the coarse levels' blocks, from
       // the products, are symmetric to round-off)
-      if (D == D.transpose()) D_inverse = 0.5 * (D_inverse + D_inverse.transpose());
+      if (D == D.transpose()) D_inverse = (0.5 * (D_inverse + D_inverse.transpose())).eval();
     } else {
       D_inverse = D.diagonal().cwiseInverse().asDiagonal();
     }
-    std::copy_n(D_inverse.data(), area, inverse.data() + I * area);
+    Eigen::Map<Block>(inverse.data() + I * B * B) = D_inverse;
   }
+}
+void block_diagonal_inverse(const BlockRows& A, std::vector<double>& inverse) {
+  // The multigrid's blocks are of 1, 2 or 3 unknowns (setup)
+  if (A.block == 3) return block_diagonal_inverse<3>(A, inverse);
+  if (A.block == 2) return block_diagonal_inverse<2>(A, inverse);
+  assert(A.block == 1);
+  block_diagonal_inverse<1>(A, inverse);
 }
 
 // x = W r, or x += W r, W block diagonal (its blocks as above)
@@ -185,9 +192,10 @@ void block_diagonal_product(Eigen::Index block, const std::vector<double>& W,
 
 // rho(D_B^-1 A) by 15 power iterations, raised 10% to be on the safe side (a
 // smoother weight above 2 / rho would amplify the stiffest error components)
-double jacobi_radius(const SparseRows& A, Eigen::Index block,
-                     const std::vector<double>& D_inverse) {
-  Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(A.rows(), 1.0, 2.0), y(A.rows()), Ax(A.rows());
+// (x, y, Ax: work vectors)
+double jacobi_radius(const SparseRows& A, Eigen::Index block, const std::vector<double>& D_inverse,
+                     Eigen::VectorXd& x, Eigen::VectorXd& y, Eigen::VectorXd& Ax) {
+  x.setLinSpaced(A.rows(), 1.0, 2.0);
   double rho = 0.0;
   for (int k = 0; k < 15; ++k) {
     A.multiply(x, Ax);
@@ -213,7 +221,8 @@ void prolongation(const BlockRows& A, const std::vector<int>& of, Eigen::Index a
   P.column.clear();
   P.value.clear();
   work.place.assign(static_cast<std::size_t>(aggregates), -1);
-  Eigen::MatrixXd block(B, B);
+  // at most 3 x 3 (setup), on the stack
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3> block(B, B);
   for (Eigen::Index I = 0; I < A.block_rows; ++I) {
     work.columns.clear();
     for (int k = A.start[I]; k < A.start[I + 1]; ++k) {
@@ -278,7 +287,8 @@ bool AlgebraicMultigrid::build(const Matrix& fine, const SparseRows& fine_rows,
     const bool finest = used == 0;
     if (!usable_diagonal(*A)) return false;
     if (A->rows() <= coarsest_size || used + 1 >= max_levels) break;
-    const int aggregates = aggregate(strength_graph(*A), aggregate_of_);
+    strength_graph(*A, graph_work_);
+    const int aggregates = aggregate(graph_work_, aggregate_of_);
     if (aggregates == 0 || aggregates * block > 0.8 * static_cast<double>(A->rows()))
       break;  // coarsening stalled
     if (used == levels_.size()) levels_.emplace_back();
@@ -287,7 +297,9 @@ bool AlgebraicMultigrid::build(const Matrix& fine, const SparseRows& fine_rows,
       level.A.assign(coarse_, loop);
       A = &level.A.blocks();
     }
-    if (!smoother(finest ? fine_rows : level.A, *A, level.smoother)) return false;
+    if (power_work_.size() < used) power_work_.resize(used);
+    if (!smoother(finest ? fine_rows : level.A, *A, level.smoother, power_work_[used - 1]))
+      return false;
     level.P.assign(P_, loop);  // P_ and R_ take this level's last arrays
     level.R.assign(R_, loop);
     prolongation(*A, aggregate_of_, aggregates, level.smoother, P_, product_work_);
@@ -315,11 +327,16 @@ bool AlgebraicMultigrid::build(const Matrix& fine, const SparseRows& fine_rows,
   coarsest_residual_.resize(n);
   coarsest_exact_ = n <= dense_coarsest_limit;
   if (coarsest_exact_) {
-    const Eigen::MatrixXd dense = to_dense(*A);
-    if (!dense.allFinite()) return false;
-    coarsest_.compute(dense);
-    // PartialPivLU does not stop on a zero pivot: test the pivots' spread
-    const Eigen::VectorXd pivots = coarsest_.matrixLU().diagonal().cwiseAbs();
+    to_dense(*A, coarsest_lu_);
+    if (!coarsest_lu_.allFinite()) return false;
+    // LU with partial pivoting in place, by the kernel of Eigen's
+    // PartialPivLU (Eigen/src/LU/PartialPivLU.h): PartialPivLU::compute
+    // also takes the matrix's L1 norm, into a new row of column sums each call
+    coarsest_pivots_.resize(n);
+    Eigen::Transpositions<Eigen::Dynamic>::StorageIndex swaps = 0;
+    Eigen::internal::partial_lu_inplace(coarsest_lu_, coarsest_pivots_, swaps);
+    // The kernel does not stop on a zero pivot: test the pivots' spread
+    const auto pivots = coarsest_lu_.diagonal().cwiseAbs();
     return pivots.allFinite() && pivots.minCoeff() > static_cast<double>(n) *
                                                          std::numeric_limits<double>::epsilon() *
                                                          pivots.maxCoeff();
@@ -328,13 +345,14 @@ bool AlgebraicMultigrid::build(const Matrix& fine, const SparseRows& fine_rows,
   // diagonal dominates, so smoother sweeps stand in for the coarse solve
   if (A != &coarse_) coarse_ = *A;  // the fine matrix itself: copied
   coarsest_A_.assign(coarse_, loop);
-  return smoother(coarsest_A_, coarsest_A_.blocks(), coarsest_smoother_);
+  if (power_work_.size() <= used) power_work_.resize(used + 1);
+  return smoother(coarsest_A_, coarsest_A_.blocks(), coarsest_smoother_, power_work_[used]);
 }
 
 bool AlgebraicMultigrid::smoother(const SparseRows& A_rows, const BlockRows& A,
-                                  std::vector<double>& W) const {
+                                  std::vector<double>& W, PowerWork& work) const {
   block_diagonal_inverse(A, W);
-  const double omega = 4.0 / (3.0 * jacobi_radius(A_rows, block_, W));
+  const double omega = 4.0 / (3.0 * jacobi_radius(A_rows, block_, W, work.x, work.y, work.Ax));
   if (!std::isfinite(omega) || !(omega > 0.0)) return false;
   for (double& w : W) w *= omega;
   return std::all_of(W.begin(), W.end(), [](double w) { return std::isfinite(w); });
@@ -343,7 +361,10 @@ bool AlgebraicMultigrid::smoother(const SparseRows& A_rows, const BlockRows& A,
 void AlgebraicMultigrid::cycle(std::size_t l, const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
   if (l == levels_.size()) {
     if (coarsest_exact_) {
-      x = coarsest_.solve(b);
+      // P A = L U: x = U^-1 L^-1 P b
+      x.noalias() = coarsest_pivots_ * b;
+      coarsest_lu_.triangularView<Eigen::UnitLower>().solveInPlace(x);
+      coarsest_lu_.triangularView<Eigen::Upper>().solveInPlace(x);
       return;
     }
     block_diagonal_product(block_, coarsest_smoother_, b, x, false);

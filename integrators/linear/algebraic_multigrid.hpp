@@ -27,7 +27,9 @@
 // Its products with A, P and R are taken by (block) rows (sparse_rows.hpp),
 // on the threads of the fine matrix's loop where they are large.  The
 // setup's products (A P0, W A P0, R A P) run by blocks (block_rows.hpp) on
-// one thread, into arrays kept from the last setup.
+// one thread.  A setup builds into the arrays of the last one: once they
+// have grown to the pattern's sizes (a few steps of a scene), it allocates
+// nothing (tested in implicit_cloth_test.cpp).
 //
 // Its cost grows linearly with the unknowns; on the matrices of implicit
 // steps of elastic scenes, I + h^2 M^-1 K and the like, the number of Krylov
@@ -36,6 +38,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
+#include <utility>
 #include <vector>
 
 #include "bicgstab.hpp"
@@ -61,6 +64,16 @@ class AlgebraicMultigrid final : public Preconditioner {
   void apply(const Eigen::VectorXd& b, Eigen::VectorXd& x) const override;
 
   std::size_t levels() const { return levels_.size() + 1; }
+
+  // The setup's strength graph by adjacency lists (start, neighbour) and the
+  // work of building it and aggregating on it, kept from setup to setup
+  // (public for the setup's functions in algebraic_multigrid.cpp)
+  struct GraphWork {
+    std::vector<int> start, neighbour;
+    std::vector<std::pair<int, int>> edges;
+    std::vector<double> diagonal;
+    std::vector<int> next, unsorted, joined;
+  };
   // (sum of the stored values of all levels) / (those of A), by blocks
   // (their zeros counted): the work of a V-cycle in fine-matrix products.
   double operator_complexity() const { return operator_complexity_; }
@@ -72,11 +85,16 @@ class AlgebraicMultigrid final : public Preconditioner {
     std::vector<double> smoother;            // W = omega D_B^-1, its blocks by columns
     mutable Eigen::VectorXd x, b, residual;  // V-cycle work, sized once (x, b: coarse levels)
   };
+  // The power iteration's vectors for rho (a level's: their sizes differ)
+  struct PowerWork {
+    Eigen::VectorXd x, y, Ax;
+  };
   bool build(const Matrix& A, const SparseRows& A_rows, Eigen::Index block);
   void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
   // W = omega D_B^-1 of A by blocks (A_rows: A as the V-cycle multiplies
   // it, for rho; A's diagonal usable); false if W is not finite
-  bool smoother(const SparseRows& A_rows, const BlockRows& A, std::vector<double>& W) const;
+  bool smoother(const SparseRows& A_rows, const BlockRows& A, std::vector<double>& W,
+                PowerWork& work) const;
 
   bool ready_ = false;  // the last setup succeeded
   const SparseRows* fine_ = nullptr;
@@ -85,7 +103,8 @@ class AlgebraicMultigrid final : public Preconditioner {
   // The coarsest level: dense LU up to 500 unknowns, else (coarsening
   // stalled) 10 smoother sweeps
   bool coarsest_exact_ = true;
-  Eigen::PartialPivLU<Eigen::MatrixXd> coarsest_;
+  Eigen::MatrixXd coarsest_lu_;  // L and U of P A = L U, in place
+  Eigen::Transpositions<Eigen::Dynamic> coarsest_pivots_;
   SparseRows coarsest_A_;
   std::vector<double> coarsest_smoother_;
   mutable Eigen::VectorXd coarsest_b_, coarsest_x_, coarsest_residual_;
@@ -95,6 +114,8 @@ class AlgebraicMultigrid final : public Preconditioner {
   BlockRowsWork block_work_;
   BlockProductWork product_work_;
   std::vector<int> aggregate_of_;
+  GraphWork graph_work_;
+  std::vector<PowerWork> power_work_;  // a level's, the coarsest's last
   double operator_complexity_ = 1.0;
 };
 

@@ -160,12 +160,17 @@ void transpose(const BlockRows& A, BlockRows& T) {
   T.start[0] = 0;
 }
 
-Eigen::MatrixXd to_dense(const BlockRows& A) {
+void to_dense(const BlockRows& A, Eigen::MatrixXd& dense) {
   const Eigen::Index n = A.block;
-  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(A.rows(), A.cols());
+  dense.setZero(A.rows(), A.cols());
   for (Eigen::Index I = 0; I < A.block_rows; ++I)
     for (int k = A.start[I]; k < A.start[I + 1]; ++k)
       dense.block(n * I, n * A.column[k], n, n) = Eigen::Map<const Eigen::MatrixXd>(A.at(k), n, n);
+}
+
+Eigen::MatrixXd to_dense(const BlockRows& A) {
+  Eigen::MatrixXd dense;
+  to_dense(A, dense);
   return dense;
 }
 

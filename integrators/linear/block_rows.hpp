@@ -61,7 +61,9 @@ void multiply(const BlockRows& A, const BlockRows& B, BlockRows& C, BlockProduct
 // T = A^T (each block transposed), by counting: T's block columns increasing
 void transpose(const BlockRows& A, BlockRows& T);
 
-// The dense matrix (for the multigrid's coarsest level)
+// The dense matrix (for the multigrid's coarsest level), into `dense`'s
+// storage where it is of that size
+void to_dense(const BlockRows& A, Eigen::MatrixXd& dense);
 Eigen::MatrixXd to_dense(const BlockRows& A);
 
 }  // namespace stepwise

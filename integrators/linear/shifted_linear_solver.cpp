@@ -40,10 +40,10 @@ struct ShiftedLinearSolver::Dense {
 // second-order system, else A dy = b itself.  The column ordering (SparseLU's
 // analyzePattern) is recomputed only when the Jacobian's pattern changes, as
 // it does when contacts come and go, and so is Cholesky's analysis.  The LU
-// allocates inside Eigen, the multigrid's setup its graph and its coarsest
-// matrix (its levels reuse their arrays); M by rows (M_rows) reuses its
-// arrays; Cholesky's factorization, its solves and the Krylov solves
-// allocate nothing.
+// allocates inside Eigen; the multigrid's setup (its levels, graph and
+// coarsest matrix) and M by rows (M_rows) reuse their arrays, and
+// Cholesky's factorization, its solves and the Krylov solves allocate
+// nothing, once the arrays have grown to the pattern's size.
 struct ShiftedLinearSolver::Sparse {
   using Matrix = Eigen::SparseMatrix<double>;
   // Not copied: M_rows refers to loop, and the multigrid to M_rows
@@ -56,15 +56,15 @@ struct ShiftedLinearSolver::Sparse {
   Eigen::Index block = 1;  // the system's position_block_size()
   std::vector<Eigen::Triplet<double>> triplets;
   Matrix M;
-  // Where each entry of J and each diagonal entry go in M's values, for J's
-  // pattern of the last assembly: a Jacobian of the same pattern (springs do
-  // not change between steps) is assembled by values alone
-  std::vector<std::size_t> slot_rows, slot_columns;
-  std::size_t slot_half = 0;
-  std::vector<Eigen::Index> slot, diagonal_slot;           // slot[k] = -1: entry k is not in M
-  std::vector<std::size_t> pattern_rows, pattern_columns;  // of the last analysis
+  // J's pattern at the last factorization, compared once a factorization
+  // (springs do not change between steps; contacts do)
+  std::vector<std::size_t> pattern_rows, pattern_columns;
   std::size_t pattern_half = 0;
-  bool lu_analyzed = false, cholesky_analyzed = false, mirror_ready = false;  // for that pattern
+  // For that pattern: where each entry of J and each diagonal entry go in
+  // M's values (a Jacobian of the same pattern is assembled by values
+  // alone), and the analyses
+  std::vector<Eigen::Index> slot, diagonal_slot;  // slot[k] = -1: entry k is not in M
+  bool lu_analyzed = false, cholesky_analyzed = false, mirror_ready = false;
   // The slot of entry (j, i) for each slot of (i, j), -1 where M has none:
   // M is symmetric when every pair of mirrored values agrees
   std::vector<Eigen::Index> mirror;
@@ -209,8 +209,10 @@ void ShiftedLinearSolver::factor(const OdeSystem& system, double t, std::span<co
   s.c = c;
   s.half = is_second_order(s.J, system.second_order_size()) ? system.second_order_size() : 0;
   factored_ = Factored::none;
-  if (!assemble(c)) s.rows_have_pattern = false;
-  note_pattern();
+  const bool same_pattern = note_pattern();
+  assemble(c, same_pattern);
+  if (!same_pattern) s.rows_have_pattern = false;
+  check_symmetry();
   if (kind_ == Kind::iterative) {
     if (lu_factorizations_left_ > 0) {
       --lu_factorizations_left_;
@@ -237,21 +239,21 @@ void ShiftedLinearSolver::factor(const OdeSystem& system, double t, std::span<co
   factor_sparse_lu();
 }
 
-bool ShiftedLinearSolver::assemble(double c) {
+void ShiftedLinearSolver::assemble(double c, bool same_pattern) {
   Sparse& s = *sparse_;
   const std::size_t m = s.half, size = m > 0 ? m : s.J.rows;
   // M's entry of J's entry k in row r: -c J (A), or for S the last m rows, -c^2 on
   // the position columns and -c on the velocity ones
   const auto weight = [&](std::size_t column) { return m > 0 && column < m ? -c * c : -c; };
   const std::size_t first_row = m > 0 ? m : 0;
-  if (s.J.row_start == s.slot_rows && s.J.column == s.slot_columns && m == s.slot_half) {
+  if (same_pattern) {
     double* values = s.M.valuePtr();
     std::fill(values, values + s.M.nonZeros(), 0.0);
     for (const Eigen::Index d : s.diagonal_slot) values[d] = 1.0;
     for (std::size_t r = first_row; r < s.J.rows; ++r)
       for (std::size_t k = s.J.row_start[r]; k < s.J.row_start[r + 1]; ++k)
         values[s.slot[k]] += weight(s.J.column[k]) * s.J.value[k];
-    return true;
+    return;
   }
   s.triplets.clear();
   s.triplets.reserve(s.J.nonzeros() + size);
@@ -295,10 +297,6 @@ bool ShiftedLinearSolver::assemble(double c) {
   s.diagonal_slot.resize(size);
   for (std::size_t i = 0; i < size; ++i)
     s.diagonal_slot[i] = slot_of(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i));
-  s.slot_rows = s.J.row_start;
-  s.slot_columns = s.J.column;
-  s.slot_half = m;
-  return false;
 }
 
 namespace {
@@ -335,20 +333,26 @@ bool is_symmetric(const Eigen::SparseMatrix<double>& M, const std::vector<Eigen:
 
 }  // namespace
 
-// The analyses (orderings, the mirror slots) hold for the pattern they were
-// made for: forget them when J's pattern changed (contacts).  Then: is M
-// symmetric?  The definite form's velocity system is symmetric positive
+// J's pattern against the last factorization's: the slots and the
+// analyses (orderings, the mirror slots) hold for the pattern they were made
+// for, and are forgotten when it changed (contacts).  True if it stayed.
+bool ShiftedLinearSolver::note_pattern() {
+  Sparse& s = *sparse_;
+  if (s.J.row_start == s.pattern_rows && s.J.column == s.pattern_columns &&
+      s.half == s.pattern_half)
+    return true;
+  s.pattern_rows = s.J.row_start;
+  s.pattern_columns = s.J.column;
+  s.pattern_half = s.half;
+  s.lu_analyzed = s.cholesky_analyzed = s.mirror_ready = false;
+  return false;
+}
+
+// Is M symmetric?  The definite form's velocity system is symmetric positive
 // definite when the masses are equal (M S = M - c C - c^2 K is for any
 // masses), and then Cholesky, or CG with the multigrid, solves it.
-void ShiftedLinearSolver::note_pattern() {
+void ShiftedLinearSolver::check_symmetry() {
   Sparse& s = *sparse_;
-  if (s.J.row_start != s.pattern_rows || s.J.column != s.pattern_columns ||
-      s.half != s.pattern_half) {
-    s.pattern_rows = s.J.row_start;
-    s.pattern_columns = s.J.column;
-    s.pattern_half = s.half;
-    s.lu_analyzed = s.cholesky_analyzed = s.mirror_ready = false;
-  }
   s.symmetric = false;
   if (!definite_ || s.half == 0) return;
   if (!s.mirror_ready) {

@@ -108,9 +108,11 @@ class ShiftedLinearSolver {
  private:
   struct Dense;
   struct Sparse;
-  // M from J; true if J had the pattern of the last assembly
-  bool assemble(double c);
-  void note_pattern();
+  // J's pattern against the last one (true: the same), remembered
+  bool note_pattern();
+  // M from J, by values alone on the same pattern
+  void assemble(double c, bool same_pattern);
+  void check_symmetry();
   void factor_sparse_lu();
   std::string direct_factorizations() const;
   Kind kind_ = Kind::dense;

@@ -4,31 +4,35 @@
 #include <string>
 #include <vector>
 
+#include "allocation_count.hpp"
+#include "integrators/fixed_step_method.hpp"
 #include "integrators/registry.hpp"
 #include "systems/particles/generators.hpp"
 #include "systems/particles/particle_system.hpp"
 
 using namespace stepwise;
 using namespace stepwise::particles;
+using stepwise::testing::allocation_count;
+using stepwise::testing::counting_allocations;
 
 namespace {
 
-// A 12 x 12 stiff cloth (k = 5e4 N/m, 10 g a particle) pinned at two
+// An n x n stiff cloth (k = 5e4 N/m, 10 g a particle) pinned at two
 // corners, falling: at dt = 1e-2, omega dt ~ 60, and backward Euler's Newton
 // takes several iterations a step
-std::unique_ptr<ParticleSystem> stiff_cloth() {
+std::unique_ptr<ParticleSystem> stiff_cloth(int n = 12) {
   Scene scene;
   scene.dimension = 3;
   scene.gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
   ClothSpec cloth;
-  cloth.rows = cloth.columns = 12;
+  cloth.rows = cloth.columns = n;
   cloth.edge_u = Eigen::Vector3d::UnitX();
   cloth.edge_v = Eigen::Vector3d::UnitZ();
   cloth.mass = 0.01;
   cloth.k = 5e4;
   cloth.k_shear = 2e4;
   cloth.c = 0.5;
-  cloth.pinned = {{0, 0}, {0, 11}};
+  cloth.pinned = {{0, 0}, {0, n - 1}};
   add_cloth(scene, cloth);
   return make_particle_system(scene);
 }
@@ -87,4 +91,43 @@ TEST_CASE("Newton's Krylov solves stop at a relative residual of 1e-3 and take t
   // more iteration a step
   CHECK(inexact.krylov_iterations <= 0.5 * exact.krylov_iterations);
   CHECK(inexact.statistics.newton_iterations <= exact.statistics.newton_iterations + 5);
+}
+
+TEST_CASE(
+    "a linearized backward Euler step on the multigrid allocates nothing once its arrays "
+    "are sized",
+    "[particles][linear][multigrid]") {
+  // The hot path reuses its buffers: the Jacobian and its pattern, the
+  // velocity system and its copy by blocks, the multigrid's levels, graph
+  // and coarsest LU, the Krylov solver's vectors.  After a few steps every
+  // array has grown to its size, and a step calls no allocator (malloc,
+  // calloc, realloc: operator new's and Eigen's).  A 40 x 40 cloth: 4,794
+  // unknowns, a multigrid of several levels.
+  for (const std::string jacobian : {"exact", "definite"}) {
+    CAPTURE(jacobian);
+    const auto system = stiff_cloth(40);
+    const std::unique_ptr<Integrator> method = make_method("linearized-backward-euler");
+    auto* stepper = dynamic_cast<FixedStepMethod*>(method.get());
+    REQUIRE(stepper != nullptr);
+    SolveOptions options;
+    options.dt = 1e-2;
+    options.settings = {{"linear_solver", "iterative"}, {"jacobian", jacobian}};
+    std::vector<double> y(system->dimension());
+    system->initial_state(y);
+    stepper->prepare(*system, options);
+    const double dt = *options.dt;
+    double t = 0.0;
+    for (int step = 0; step < 4; ++step, t += dt) stepper->step(*system, t, dt, y);
+    if (!counting_allocations) WARN("allocations are not counted here");
+    for (int step = 0; step < 3; ++step, t += dt) {
+      const std::size_t before = allocation_count();
+      stepper->step(*system, t, dt, y);
+      CHECK(allocation_count() == before);
+    }
+    // On the multigrid throughout: no step fell back to the LU, which allocates
+    SolveStatistics statistics;
+    stepper->add_statistics(statistics);
+    CHECK(statistics.jacobian_source.find("multigrid") != std::string::npos);
+    CHECK(statistics.jacobian_source.find("fallback") == std::string::npos);
+  }
 }

@@ -1,14 +1,13 @@
-#include <catch2/catch.hpp>
+#include "systems/particles/particle_system.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
+#include "allocation_count.hpp"
 #include "integrators/registry.hpp"
 #include "systems/damped_oscillator.hpp"
 #include "systems/particles/generators.hpp"
-#include "systems/particles/particle_system.hpp"
 #include "systems/particles/scene_reader.hpp"
 
 using namespace stepwise;
@@ -16,23 +15,8 @@ using namespace stepwise::particles;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
-// Count every allocation of the test program (the replaceable global operator new).
-// AddressSanitizer brings its own operator new, so under it nothing is counted.
-namespace {
-std::size_t allocations = 0;
-}
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool counting_allocations = false;
-#else
-constexpr bool counting_allocations = true;
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#endif
+using stepwise::testing::allocation_count;
+using stepwise::testing::counting_allocations;
 
 namespace {
 
@@ -354,10 +338,10 @@ TEST_CASE("a derivative evaluation allocates nothing once the buffers are sized"
   const auto system = system_from(free_scene);
   std::vector<double> y = initial_state(*system), a(y.size()), b(y.size());
   system->derivative(0.0, y, a);
-  const std::size_t before = allocations;
+  const std::size_t before = allocation_count();
   system->derivative(0.0, y, b);
   if (!counting_allocations) WARN("allocations are not counted under AddressSanitizer");
-  CHECK(allocations == before);
+  CHECK(allocation_count() == before);
   CHECK(a == b);
   CHECK(system->counts().derivative == 2);
 }
