@@ -151,7 +151,14 @@ void ShiftedLinearSolver::prepare(const OdeSystem& system, const SolveOptions& o
   sparse_->block =
       static_cast<Eigen::Index>(std::max<std::size_t>(system.position_block_size(), 1));
   lu_factorizations_left_ = 0;
+  lu_stretch_ = lu_after_fallback;
   factored_ = Factored::none;
+}
+
+void ShiftedLinearSolver::fall_back() {
+  ++sparse_->lu_fallbacks;
+  lu_factorizations_left_ = lu_stretch_;
+  lu_stretch_ = std::min(2 * lu_stretch_, lu_after_fallback_limit);
 }
 
 namespace {
@@ -232,8 +239,7 @@ void ShiftedLinearSolver::factor(const OdeSystem& system, double t, std::span<co
         return;
       }
       // a zero diagonal entry or a singular coarse matrix
-      ++s.lu_fallbacks;
-      lu_factorizations_left_ = lu_after_fallback;
+      fall_back();
     }
   }
   factor_sparse_lu();
@@ -475,9 +481,10 @@ void ShiftedLinearSolver::solve(std::span<const double> b, std::span<double> x, 
                                       ? s.cg.solve(s.M_rows, K, s.r, s.z, forcing, budget)
                                       : s.krylov.solve(s.M_rows, K, s.r, s.z, forcing, budget);
     s.krylov_iterations += static_cast<std::uint64_t>(outcome.iterations);
-    if (!outcome.converged) {
-      ++s.lu_fallbacks;
-      lu_factorizations_left_ = lu_after_fallback;
+    if (outcome.converged) {
+      lu_stretch_ = lu_after_fallback;
+    } else {
+      fall_back();
       factor_sparse_lu();
     }
   }

@@ -103,7 +103,11 @@ class ShiftedLinearSolver {
   // Iterations before the LU takes over: a multigrid iteration costs about
   // five Jacobi ones
   static constexpr int multigrid_budget = 100, jacobi_budget = 500;
-  static constexpr int lu_after_fallback = 8;  // factorizations that keep the LU
+  // Factorizations that keep the LU after a fallback: 8, doubled (up to
+  // 512) for each fallback with no converged Krylov solve since the last
+  // (a run of systems the iterations cannot solve, as backward Euler's
+  // Newton systems of a cloth at k = 5e7), back to 8 after one converges
+  static constexpr int lu_after_fallback = 8, lu_after_fallback_limit = 512;
 
  private:
   struct Dense;
@@ -127,6 +131,8 @@ class ShiftedLinearSolver {
   enum class Factored { none, krylov, lu, cholesky };
   Factored factored_ = Factored::none;
   int lu_factorizations_left_ = 0;  // after a fallback, before the Krylov solver again
+  int lu_stretch_ = lu_after_fallback;  // of the next fallback's
+  void fall_back();                     // to the LU, for lu_stretch_ factorizations
 };
 
 }  // namespace stepwise

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "experiments/stability.hpp"
+#include "integrators/linear/shifted_linear_solver.hpp"
 #include "integrators/own_methods.hpp"
 #include "integrators/registry.hpp"
 #include "systems/oscillator.hpp"
@@ -190,13 +191,17 @@ TEST_CASE("on a 3000-mass chain the multigrid BiCGSTAB takes the sparse LU's ste
   }
 }
 
-TEST_CASE("a Krylov solve short of its tolerance falls back to the sparse LU for 8 more",
-          "[numeric][linear]") {
+TEST_CASE(
+    "a Krylov solve short of its tolerance falls back to the sparse LU for 8 more, doubled while "
+    "none converges",
+    "[numeric][linear]") {
   // linear_rtol = 1e-30 is below round-off: no BiCGSTAB solve can get there
   // (the true residual stays near 1e-16), so each ends unconverged, at its
-  // budget or after its restarts.  Linearized backward Euler factors once per step:
-  // 50 steps = factorizations 1, 10, 19, ... try BiCGSTAB (6 fallbacks), all
-  // 50 end in the LU of the velocity system, whose steps they take exactly.
+  // budget or after its restarts.  Linearized backward Euler factors once per
+  // step, and with no solve converging the LU's stretch doubles: of 50 steps,
+  // factorizations 1, 10 and 27 try BiCGSTAB (3 fallbacks, then 8, 16 and 32
+  // on the LU), all 50 end in the LU of the velocity system, whose steps they
+  // take exactly.
   SpringChain chain(100, 1e4);
   const std::vector<double> y0 = chain_start(100, 0.1);
   SolveOptions options;
@@ -209,7 +214,7 @@ TEST_CASE("a Krylov solve short of its tolerance falls back to the sparse LU for
   REQUIRE(r.statistics.linear_solver_setups == 50);
   CHECK_THAT(
       r.statistics.jacobian_source,
-      Catch::Matchers::EndsWith("; sparse LU for 50 of 50 factorizations after 6 fallbacks)"));
+      Catch::Matchers::EndsWith("; sparse LU for 50 of 50 factorizations after 3 fallbacks)"));
   options.settings = {{"linear_solver", "sparse"}};
   REQUIRE(
       make_method("linearized-backward-euler")->integrate(chain, 0.0, 0.5, lu, options).status ==
@@ -254,6 +259,48 @@ class HeatEquation final : public OdeSystem {
 };
 
 }  // namespace
+
+TEST_CASE("a converged Krylov solve brings the LU's stretch after a fallback back to 8",
+          "[numeric][linear]") {
+  // The solver alone on the chain's Newton matrices: a solve asked for a
+  // relative residual of 1e-30 cannot converge and falls back, one asked for
+  // 1e-6 converges.  Factorizations that keep the LU solve without the
+  // Krylov solver (its iteration count stays).
+  SpringChain chain(100, 1e4);
+  const std::vector<double> y = chain_start(100, 0.1);
+  std::vector<double> b(y.size(), 1.0), x(y.size());
+  ShiftedLinearSolver solver;
+  SolveOptions options;
+  options.settings = {{"linear_solver", "iterative"}};
+  solver.prepare(chain, options);
+  // The factorizations from here until the next one on the Krylov solver
+  const auto on_the_lu = [&] {
+    int count = 0;
+    for (;; ++count) {
+      solver.factor(chain, 0.0, y, 1e-2);
+      const std::uint64_t before = solver.krylov_iterations();
+      solver.solve(b, x, 1e-6);
+      if (solver.krylov_iterations() != before) return count;
+    }
+  };
+  solver.factor(chain, 0.0, y, 1e-2);
+  solver.solve(b, x, 1e-30);
+  CHECK(solver.lu_fallbacks() == 1);
+  CHECK(on_the_lu() == 8);  // the 8 after a first fallback; the next converged
+  solver.solve(b, x, 1e-30);
+  CHECK(solver.lu_fallbacks() == 2);
+  CHECK(on_the_lu() == 8);  // a converged solve came between: 8 again
+  // Two fallbacks with no converged solve between them: 8, then 16
+  solver.factor(chain, 0.0, y, 1e-2);  // on the Krylov solver: the last one converged
+  solver.solve(b, x, 1e-30);
+  solver.solve(b, x, 1e-30);  // on the LU now: no Krylov iterations
+  CHECK(solver.lu_fallbacks() == 3);
+  for (int k = 0; k < 8; ++k) solver.factor(chain, 0.0, y, 1e-2);
+  solver.factor(chain, 0.0, y, 1e-2);  // on the Krylov solver again
+  solver.solve(b, x, 1e-30);
+  CHECK(solver.lu_fallbacks() == 4);
+  CHECK(on_the_lu() == 16);
+}
 
 TEST_CASE("a first-order sparse system is solved iteratively on I - c J as a whole",
           "[numeric][linear]") {
