@@ -29,7 +29,9 @@
 // setup's products (A P0, W A P0, R A P) run by blocks (block_rows.hpp) on
 // one thread.  A setup builds into the arrays of the last one: once they
 // have grown to the pattern's sizes (a few steps of a scene), it allocates
-// nothing (tested in implicit_cloth_test.cpp).
+// nothing (tested in implicit_cloth_test.cpp, on a hierarchy whose coarsest
+// level has at most 300 unknowns; Eigen's blocked LU of a larger one, where
+// coarsening stalls, may take its products' work arrays from the heap).
 //
 // Its cost grows linearly with the unknowns; on the matrices of implicit
 // steps of elastic scenes, I + h^2 M^-1 K and the like, the number of Krylov

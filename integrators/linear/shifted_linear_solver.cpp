@@ -216,9 +216,12 @@ void ShiftedLinearSolver::factor(const OdeSystem& system, double t, std::span<co
   s.c = c;
   s.half = is_second_order(s.J, system.second_order_size()) ? system.second_order_size() : 0;
   factored_ = Factored::none;
-  const bool same_pattern = note_pattern();
-  assemble(c, same_pattern);
-  if (!same_pattern) s.rows_have_pattern = false;
+  const bool pattern_kept = same_pattern();
+  assemble(c, pattern_kept);
+  if (!pattern_kept) {
+    remember_pattern();
+    s.rows_have_pattern = false;
+  }
   check_symmetry();
   if (kind_ == Kind::iterative) {
     if (lu_factorizations_left_ > 0) {
@@ -339,19 +342,22 @@ bool is_symmetric(const Eigen::SparseMatrix<double>& M, const std::vector<Eigen:
 
 }  // namespace
 
-// J's pattern against the last factorization's: the slots and the
-// analyses (orderings, the mirror slots) hold for the pattern they were made
-// for, and are forgotten when it changed (contacts).  True if it stayed.
-bool ShiftedLinearSolver::note_pattern() {
+// J's pattern against the last assembly's: the slots and the analyses
+// (orderings, the mirror slots) hold for the pattern they were made for, and
+// are forgotten when it changed (contacts).  It is recorded only once M and
+// its slots are assembled for it, so a failed assembly is not taken for one.
+bool ShiftedLinearSolver::same_pattern() const {
+  const Sparse& s = *sparse_;
+  return s.J.row_start == s.pattern_rows && s.J.column == s.pattern_columns &&
+         s.half == s.pattern_half;
+}
+
+void ShiftedLinearSolver::remember_pattern() {
   Sparse& s = *sparse_;
-  if (s.J.row_start == s.pattern_rows && s.J.column == s.pattern_columns &&
-      s.half == s.pattern_half)
-    return true;
   s.pattern_rows = s.J.row_start;
   s.pattern_columns = s.J.column;
   s.pattern_half = s.half;
   s.lu_analyzed = s.cholesky_analyzed = s.mirror_ready = false;
-  return false;
 }
 
 // Is M symmetric?  The definite form's velocity system is symmetric positive

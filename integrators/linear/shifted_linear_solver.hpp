@@ -42,7 +42,8 @@
 // need many more iterations: a solve that has not converged after 100 (with
 // Jacobi: 500; CG twice as many, each half the work) falls back to the
 // sparse LU (or Cholesky, as above) of the same system, which the next 8
-// factorizations keep before the Krylov solver is tried again.  The definite
+// factorizations keep before the Krylov solver is tried again (16, 32, ...
+// up to 512 while no Krylov solve converges between two fallbacks).  The definite
 // form's velocity system (setting jacobian = definite), where it is symmetric
 // (equal masses), is symmetric positive definite: the sparse kind factors it
 // by Cholesky, and the iterative kind solves it by CG (conjugate_gradient.hpp)
@@ -112,8 +113,10 @@ class ShiftedLinearSolver {
  private:
   struct Dense;
   struct Sparse;
-  // J's pattern against the last one (true: the same), remembered
-  bool note_pattern();
+  // Whether J has the pattern of the last assembly; remember_pattern()
+  // records J's once M is assembled for it
+  bool same_pattern() const;
+  void remember_pattern();
   // M from J, by values alone on the same pattern
   void assemble(double c, bool same_pattern);
   void check_symmetry();

@@ -12,7 +12,7 @@ stepwise_add_test_program(test_particles
     generators_test.cpp
     threads_test.cpp
     simulate_test.cpp
-    allocation_count.cpp  # operator new, counted
+    allocation_count.cpp  # malloc, calloc and realloc, counted
     ../../experiments/run_stepwise.cpp  # running `stepwise` as a child (shared with test_cli)
   LIBRARIES stepwise::particles stepwise::integrators stepwise::experiments)
 target_compile_definitions(test_particles PRIVATE STEPWISE_BINARY="$<TARGET_FILE:stepwise>")

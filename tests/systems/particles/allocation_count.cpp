@@ -11,7 +11,7 @@ namespace stepwise::testing {
 std::size_t allocation_count() { return allocations.load(); }
 }  // namespace stepwise::testing
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__GLIBC__) && !defined(STEPWISE_TEST_SANITIZER)
 // The program's malloc, calloc and realloc take the place of the C
 // library's (glibc allows it: "Replacing malloc" in its manual) and hand
 // each request to glibc's own; free stays glibc's

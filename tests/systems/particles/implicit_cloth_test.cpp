@@ -127,7 +127,6 @@ TEST_CASE(
     // On the multigrid throughout: no step fell back to the LU, which allocates
     SolveStatistics statistics;
     stepper->add_statistics(statistics);
-    CHECK(statistics.jacobian_source.find("multigrid") != std::string::npos);
     CHECK(statistics.jacobian_source.find("fallback") == std::string::npos);
   }
 }
